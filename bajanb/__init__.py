@@ -1,0 +1,65 @@
+"""bajanb: ride dynamics of a Baja SAE car, after "Dynamic analysis of Baja-type vehicle
+subjected to excitation by irregular road profile".
+
+Modules, one physical concept each: :mod:`bajanb.road` (ISO 8608 road, Eqs. 1-6),
+:mod:`bajanb.fullcar` (8-DoF model, Table 2), :mod:`bajanb.modal` (Tables 4, 5),
+:mod:`bajanb.newmark` (Newmark integration), :mod:`bajanb.simulate` (all of it in one call).
+"""
+
+from .fullcar import (
+    BAJA,
+    DOF_NAMES,
+    GRAVITY,
+    WHEEL_NAMES,
+    FullCarParameters,
+    matrices,
+    road_forces,
+    static_wheel_loads,
+)
+from .modal import Modes, free_vibration, modal_analysis
+from .newmark import newmark, newmark_recurrence, newmark_textbook
+from .road import (
+    CLASS_BOUNDS,
+    CLASSES,
+    ISO_BAND,
+    RoadProfile,
+    coherence,
+    road_profile,
+    road_profile_sum_of_cosines,
+    spatial_psd,
+    temporal_psd,
+    wheel_inputs,
+)
+from .simulate import SimulationResult, dof_index, simulate
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "BAJA",
+    "CLASS_BOUNDS",
+    "CLASSES",
+    "DOF_NAMES",
+    "GRAVITY",
+    "ISO_BAND",
+    "WHEEL_NAMES",
+    "FullCarParameters",
+    "Modes",
+    "free_vibration",
+    "RoadProfile",
+    "SimulationResult",
+    "coherence",
+    "dof_index",
+    "matrices",
+    "modal_analysis",
+    "newmark",
+    "newmark_recurrence",
+    "newmark_textbook",
+    "road_forces",
+    "road_profile",
+    "road_profile_sum_of_cosines",
+    "simulate",
+    "spatial_psd",
+    "static_wheel_loads",
+    "temporal_psd",
+    "wheel_inputs",
+]

@@ -1,0 +1,305 @@
+"""The 8-DoF full-car model of Section 2.2 (Fossati et al.), with Table 2's Baja car.
+
+Degrees of freedom, in Table 1's order::
+
+    0 z1  seat vertical displacement        m   (up +)
+    1 z2  body vertical displacement        m   (up +)
+    2 z3  body pitch angle                  rad (nose down +)
+    3 z4  body roll angle                   rad (right side up +)
+    4 z5  front right wheel                 m
+    5 z6  front left wheel                  m
+    6 z7  rear left wheel                   m
+    7 z8  rear right wheel                  m
+
+Sign conventions (the ones that reproduce Tables 4 and 5). Take x forward and
+y to the left of the body's centre of mass. A body point at (x, y) moves up by
+
+    z2 - x * z3 - y * z4.
+
+The corners sit at FR (l_f, -b_r), FL (l_f, b_l), RL (-l_r, b_l) and
+RR (-l_r, -b_r); the seat spring k1 acts on the body at (l_s, b_s), so Table 2's
+l_s = -0.0159 m and b_s = -0.019 m put the seat 15.9 mm behind and 19 mm to the
+right of the centre of mass. Positive pitch lowers the nose; positive roll
+lowers the left side and raises the right.
+
+Every spring and damper is a link between two points, so K = sum k r r^T and
+C = sum c r r^T over the links, with r the row that maps the DoF vector to the
+link's stretch.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+DOF_NAMES = (
+    "seat",
+    "body",
+    "pitch",
+    "roll",
+    "front_right",
+    "front_left",
+    "rear_left",
+    "rear_right",
+)
+"""Names of the 8 DoF in Table 1's order."""
+
+WHEEL_NAMES = ("front_right", "front_left", "rear_left", "rear_right")
+"""Wheel order of road inputs and per-wheel results: FR, FL, RL, RR."""
+
+GRAVITY = 9.80665
+"""Standard gravity in m/s^2."""
+
+
+@dataclass(frozen=True)
+class FullCarParameters:
+    """Mechanical and geometric parameters of the full-car model (Table 2).
+
+    Masses in kg, inertias in kg m^2, stiffnesses in N/m, damping in N s/m,
+    lengths in m. Paper symbols in brackets; the left and right corners of an
+    axle share one value, as in Table 2.
+
+    Attributes
+    ----------
+    seat_mass : m1
+    body_mass : m2
+    pitch_inertia : I_p
+    roll_inertia : I_r
+    front_wheel_mass : m3 = m4
+    rear_wheel_mass : m5 = m6
+    seat_stiffness : k1
+    front_suspension_stiffness : k2 = k3
+    rear_suspension_stiffness : k4 = k5
+    front_tire_stiffness : k6 = k7
+    rear_tire_stiffness : k8 = k9
+    seat_damping : c1
+    front_suspension_damping : c2 = c3
+    rear_suspension_damping : c4 = c5
+    front_tire_damping : c6 = c7
+    rear_tire_damping : c8 = c9
+    seat_x : l_s, seat position forward of the centre of mass (negative: behind)
+    seat_y : b_s, seat position left of the centre of mass (negative: right)
+    front_axle_distance : l_f, centre of mass to front axle
+    rear_axle_distance : l_r, centre of mass to rear axle
+    left_half_track : b_l
+    right_half_track : b_r
+    """
+
+    seat_mass: float = 82.4
+    body_mass: float = 191.7
+    pitch_inertia: float = 56.4
+    roll_inertia: float = 41.6
+    front_wheel_mass: float = 9.72
+    rear_wheel_mass: float = 9.16
+    seat_stiffness: float = 15000.0
+    front_suspension_stiffness: float = 14420.0
+    rear_suspension_stiffness: float = 23560.0
+    front_tire_stiffness: float = 39372.0
+    rear_tire_stiffness: float = 47820.0
+    seat_damping: float = 150.0
+    front_suspension_damping: float = 1520.73
+    rear_suspension_damping: float = 1520.73
+    front_tire_damping: float = 150.0
+    rear_tire_damping: float = 150.0
+    seat_x: float = -0.0159
+    seat_y: float = -0.019
+    front_axle_distance: float = 0.8367
+    rear_axle_distance: float = 0.5666
+    left_half_track: float = 0.66
+    right_half_track: float = 0.66
+
+    def __post_init__(self):
+        for field in fields(self):
+            value = getattr(self, field.name)
+            if isinstance(value, bool) or not isinstance(value, (int, float, np.number)):
+                raise TypeError(f"{field.name} must be a real number, got {type(value).__name__}")
+            if not math.isfinite(value):
+                raise ValueError(f"{field.name} must be finite, got {value!r}")
+            name = field.name
+            if name.endswith(("_mass", "_inertia")) and value <= 0:
+                raise ValueError(f"{name} must be > 0, got {value!r}")
+            if name.endswith(("_stiffness", "_damping")) and value < 0:
+                raise ValueError(f"{name} must be >= 0, got {value!r}")
+            if name.endswith(("_distance", "_half_track")) and value <= 0:
+                raise ValueError(f"{name} must be > 0 m, got {value!r}")
+
+    @property
+    def wheelbase(self):
+        """Axle-to-axle distance l = l_f + l_r in m."""
+        return self.front_axle_distance + self.rear_axle_distance
+
+    @property
+    def corner_positions(self):
+        """(x, y) of FR, FL, RL, RR in m, x forward and y left of the centre of mass."""
+        lf, lr = self.front_axle_distance, self.rear_axle_distance
+        bl, br = self.left_half_track, self.right_half_track
+        return ((lf, -br), (lf, bl), (-lr, bl), (-lr, -br))
+
+
+BAJA = FullCarParameters()
+"""Table 2's Baja SAE car."""
+
+
+def _check_params(params):
+    if not isinstance(params, FullCarParameters):
+        raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
+
+
+def _links(params):
+    """Rows r (shape (9, 8)), stiffnesses and dampings of the 9 spring-damper links."""
+
+    def body_point(x, y):
+        row = np.zeros(8)
+        row[1], row[2], row[3] = 1.0, -x, -y
+        return row
+
+    identity = np.eye(8)
+    p = params
+    rows = [identity[0] - body_point(p.seat_x, p.seat_y)]
+    stiffness = [p.seat_stiffness]
+    damping = [p.seat_damping]
+    for wheel, (x, y) in enumerate(p.corner_positions):
+        front = wheel < 2
+        rows.append(body_point(x, y) - identity[4 + wheel])  # suspension k2..k5
+        stiffness.append(p.front_suspension_stiffness if front else p.rear_suspension_stiffness)
+        damping.append(p.front_suspension_damping if front else p.rear_suspension_damping)
+    return np.array(rows), np.array(stiffness), np.array(damping)
+
+
+def tire_stiffness(params=BAJA):
+    """Tire stiffnesses k6..k9 of FR, FL, RL, RR in N/m, shape (4,)."""
+    _check_params(params)
+    return np.array([params.front_tire_stiffness] * 2 + [params.rear_tire_stiffness] * 2)
+
+
+def tire_damping(params=BAJA):
+    """Tire damping c6..c9 of FR, FL, RL, RR in N s/m, shape (4,)."""
+    _check_params(params)
+    return np.array([params.front_tire_damping] * 2 + [params.rear_tire_damping] * 2)
+
+
+def matrices(params=BAJA):
+    """Mass, damping and stiffness matrices of Eq. 7.
+
+    Parameters
+    ----------
+    params : FullCarParameters, optional
+        Table 2's car by default.
+
+    Returns
+    -------
+    M : ndarray, shape (8, 8)
+        Mass matrix, diag(m1, m2, I_p, I_r, m3, m4, m6, m5), kg and kg m^2.
+    C : ndarray, shape (8, 8)
+        Damping matrix in N s/m (N m s/rad for the rotations).
+    K : ndarray, shape (8, 8)
+        Stiffness matrix in N/m (N m/rad for the rotations).
+
+    DoF order z1 seat, z2 body, z3 pitch, z4 roll, z5 FR, z6 FL, z7 RL, z8 RR
+    (Table 1); sign conventions in the module docstring.
+
+    Examples
+    --------
+    Table 4's first natural frequency, from the eigenvalues of (K, M):
+
+    >>> import scipy.linalg
+    >>> M, C, K = matrices()
+    >>> float(np.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True)[0]) / (2 * np.pi)).__round__(4)
+    1.7452
+    """
+    _check_params(params)
+    rows, stiffness, damping = _links(params)
+    K = rows.T @ (stiffness[:, None] * rows)
+    C = rows.T @ (damping[:, None] * rows)
+    K[4:, 4:] += np.diag(tire_stiffness(params))
+    C[4:, 4:] += np.diag(tire_damping(params))
+    p = params
+    M = np.diag(
+        [
+            p.seat_mass,
+            p.body_mass,
+            p.pitch_inertia,
+            p.roll_inertia,
+            p.front_wheel_mass,
+            p.front_wheel_mass,
+            p.rear_wheel_mass,
+            p.rear_wheel_mass,
+        ]
+    )
+    return M, C, K
+
+
+def road_forces(params, z, z_rate):
+    """Force vector F(t) of Eq. 7 from the road inputs under the four tires.
+
+    F_i = k_t z_i + c_t dz_i/dt on wheel DoF z5..z8, zero on the others.
+
+    Parameters
+    ----------
+    params : FullCarParameters
+    z : ndarray, shape (T, 4)
+        Wheel inputs FR, FL, RL, RR in m.
+    z_rate : ndarray, shape (T, 4)
+        Their rates in m/s.
+
+    Returns
+    -------
+    ndarray, shape (T, 8)
+        Generalised forces in N (DoF order of :func:`matrices`).
+
+    Examples
+    --------
+    >>> F = road_forces(BAJA, np.full((1, 4), 0.01), np.zeros((1, 4)))
+    >>> F[0, 4:].tolist()  # 1 cm under each tire: k_t * 0.01
+    [393.72, 393.72, 478.2, 478.2]
+    """
+    _check_params(params)
+    z = np.asarray(z, dtype=float)
+    z_rate = np.asarray(z_rate, dtype=float)
+    for name, value in (("z", z), ("z_rate", z_rate)):
+        if value.ndim != 2 or value.shape[1] != 4:
+            raise ValueError(f"{name} must have shape (T, 4) for FR, FL, RL, RR, got {value.shape}")
+        if not np.all(np.isfinite(value)):
+            raise ValueError(f"{name} must be finite")
+    if z.shape != z_rate.shape:
+        raise ValueError(f"z and z_rate must have the same shape, got {z.shape} and {z_rate.shape}")
+    forces = np.zeros((z.shape[0], 8))
+    forces[:, 4:] = z * tire_stiffness(params) + z_rate * tire_damping(params)
+    return forces
+
+
+def static_wheel_loads(params=BAJA, gravity=GRAVITY):
+    """Static vertical load on each tire in N, shape (4,), FR, FL, RL, RR.
+
+    The car at rest under gravity settles at K z_s = -g m, where m holds the
+    masses of the translational DoF (seat, body, wheels) and zero for pitch and
+    roll; each tire then carries k_t * (-z_s) of its wheel. For Table 2's car this
+    is the lever rule: the sprung weight (m1 + m2) g splits front:rear about as
+    l_r : l_f (the seat's offset moves it slightly), half to each side, plus each
+    wheel's own weight.
+
+    Parameters
+    ----------
+    params : FullCarParameters, optional
+    gravity : float, optional
+        Gravitational acceleration in m/s^2.
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        Static tire loads in N.
+
+    Examples
+    --------
+    >>> loads = static_wheel_loads()
+    >>> total = (82.4 + 191.7 + 2 * 9.72 + 2 * 9.16) * GRAVITY
+    >>> bool(np.isclose(loads.sum(), total))
+    True
+    """
+    M, _, K = matrices(params)
+    weights = np.zeros(8)
+    weights[[0, 1, 4, 5, 6, 7]] = -np.diag(M)[[0, 1, 4, 5, 6, 7]] * gravity
+    static = np.linalg.solve(K, weights)
+    return -tire_stiffness(params) * static[4:]

@@ -1,0 +1,253 @@
+"""Newmark's direct integration of M a + C v + K u = F (Eq. 7).
+
+Two implementations that return the same numbers:
+
+* :func:`newmark_textbook` is the algorithm as printed in Rao, *Mechanical
+  Vibrations* (Newmark, 1959): one linear solve per step. Read it first.
+* :func:`newmark` (``method="fast"``) uses that every Newmark step of a linear
+  time-invariant system is the same linear map of the state x = (u, v):
+  x[j+1] = A x[j] + B0 F[j] + B1 F[j+1]. Diagonalising A turns the 2n coupled
+  recurrences into 2n scalar ones y[j+1] = lambda y[j] + h[j+1], each run by
+  ``scipy.signal.lfilter`` as a first-order filter. No approximation is made.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import scipy.linalg
+import scipy.signal
+
+from .modal import check_definite, check_symmetric
+
+
+def _check_system(M, C, K, F, dt, u0, v0, beta, gamma):
+    M = check_symmetric("M", M)
+    n = M.shape[0]
+    C = check_symmetric("C", C, n)
+    K = check_symmetric("K", K, n)
+    check_definite("M", M)
+    check_definite("K", K, semi=True)
+    F = np.asarray(F, dtype=float)
+    if F.ndim != 2 or F.shape[1] != n or F.shape[0] < 1:
+        raise ValueError(f"F must have shape (T, {n}) with T >= 1, got {F.shape}")
+    if not np.all(np.isfinite(F)):
+        raise ValueError("F must be finite")
+    if isinstance(dt, bool) or not isinstance(dt, (int, float, np.number)):
+        raise TypeError(f"dt must be a real number, got {type(dt).__name__}")
+    if not math.isfinite(dt) or dt <= 0:
+        raise ValueError(f"dt must be finite and > 0 s, got {dt!r}")
+    initial = []
+    for name, value in (("u0", u0), ("v0", v0)):
+        value = np.zeros(n) if value is None else np.asarray(value, dtype=float)
+        if value.shape != (n,):
+            raise ValueError(f"{name} must have shape ({n},), got {value.shape}")
+        if not np.all(np.isfinite(value)):
+            raise ValueError(f"{name} must be finite")
+        initial.append(value)
+    if not (math.isfinite(beta) and beta > 0):
+        raise ValueError(f"beta must be > 0, got {beta!r}")
+    if not (math.isfinite(gamma) and gamma >= 0.5):
+        raise ValueError(f"gamma must be >= 1/2 (no numerical growth), got {gamma!r}")
+    return M, C, K, F, float(dt), initial[0], initial[1]
+
+
+def newmark_step(u, v, a, force_next, M, C, solve_effective, dt, beta, gamma):
+    """One Newmark step (Rao, Mechanical Vibrations, Sec. 11.7).
+
+    Parameters
+    ----------
+    u, v, a : ndarray, shape (n,) or (n, m)
+        Displacement, velocity and acceleration at t_j (columns may stack several states).
+    force_next : ndarray, shape like `u`
+        Load F at t_j+1.
+    M, C : ndarray, shape (n, n)
+        Mass and damping matrices.
+    solve_effective : callable
+        Solves K_eff x = b with K_eff = K + M / (beta dt^2) + gamma C / (beta dt).
+    dt : float
+        Time step in s.
+    beta, gamma : float
+        Newmark parameters.
+
+    Returns
+    -------
+    u, v, a : ndarray
+        The state at t_j+1.
+    """
+    # u[j+1] from the effective static problem K_eff u[j+1] = F_eff
+    effective_force = (
+        force_next
+        + M @ (u / (beta * dt**2) + v / (beta * dt) + (1 / (2 * beta) - 1) * a)
+        + C @ (gamma / (beta * dt) * u + (gamma / beta - 1) * v + dt / 2 * (gamma / beta - 2) * a)
+    )
+    u_next = solve_effective(effective_force)
+    # then acceleration and velocity from Newmark's two finite-difference relations
+    a_next = (u_next - u) / (beta * dt**2) - v / (beta * dt) - (1 / (2 * beta) - 1) * a
+    v_next = v + dt * ((1 - gamma) * a + gamma * a_next)
+    return u_next, v_next, a_next
+
+
+def _effective_solver(M, C, K, dt, beta, gamma):
+    effective_stiffness = K + M / (beta * dt**2) + gamma * C / (beta * dt)
+    factor = scipy.linalg.cho_factor(effective_stiffness)
+    return lambda rhs: scipy.linalg.cho_solve(factor, rhs)
+
+
+def newmark_textbook(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5):
+    """Newmark integration, one step at a time, as in the textbook.
+
+    Same arguments and result as :func:`newmark`; O(T n^2) with a Python loop.
+
+    Examples
+    --------
+    A unit mass on a 4 pi^2 N/m spring released from 1 m swings at 1 Hz:
+
+    >>> M, C, K = np.eye(1), np.zeros((1, 1)), 4 * np.pi**2 * np.eye(1)
+    >>> u, v, a = newmark_textbook(M, C, K, np.zeros((1001, 1)), 1e-3, u0=[1.0])
+    >>> round(float(u[1000, 0]), 4)  # one period later
+    1.0
+    """
+    M, C, K, F, dt, u0, v0 = _check_system(M, C, K, F, dt, u0, v0, beta, gamma)
+    steps = F.shape[0]
+    u = np.zeros((steps, M.shape[0]))
+    v = np.zeros_like(u)
+    a = np.zeros_like(u)
+    u[0], v[0] = u0, v0
+    a[0] = np.linalg.solve(M, F[0] - C @ v0 - K @ u0)  # equilibrium at t = 0
+    solve_effective = _effective_solver(M, C, K, dt, beta, gamma)
+    for j in range(steps - 1):
+        u[j + 1], v[j + 1], a[j + 1] = newmark_step(
+            u[j], v[j], a[j], F[j + 1], M, C, solve_effective, dt, beta, gamma
+        )
+    return u, v, a
+
+
+def newmark_recurrence(M, C, K, dt, beta=0.25, gamma=0.5):
+    """The Newmark step as a linear recurrence on x = (u, v).
+
+    x[j+1] = A x[j] + B0 F[j] + B1 F[j+1], with a[j] = M^-1 (F[j] - C v[j] - K u[j]).
+    The spectral radius of A decides stability: it must not exceed 1.
+
+    Parameters
+    ----------
+    M, C, K : ndarray, shape (n, n)
+    dt : float
+        Time step in s.
+    beta, gamma : float
+
+    Returns
+    -------
+    A : ndarray, shape (2n, 2n)
+    B0, B1 : ndarray, shape (2n, n)
+
+    Examples
+    --------
+    Average acceleration is unconditionally stable; linear acceleration is not:
+
+    >>> M, C, K = np.eye(1), np.zeros((1, 1)), 4 * np.pi**2 * np.eye(1)  # 1 Hz
+    >>> radius = lambda beta: max(abs(np.linalg.eigvals(newmark_recurrence(M, C, K, 1.0, beta)[0])))
+    >>> round(float(radius(1 / 4)), 12), bool(radius(1 / 6) > 1)
+    (1.0, True)
+    """
+    M, C, K, _, dt, _, _ = _check_system(
+        M, C, K, np.zeros((1, len(M))), dt, None, None, beta, gamma
+    )
+    n = M.shape[0]
+    solve_effective = _effective_solver(M, C, K, dt, beta, gamma)
+    M_inv = np.linalg.inv(M)
+    zeros, identity = np.zeros((n, n)), np.eye(n)
+
+    def step(u, v, a, force_next):
+        return np.vstack(
+            newmark_step(u, v, a, force_next, M, C, solve_effective, dt, beta, gamma)[:2]
+        )
+
+    A = np.hstack(
+        [step(identity, zeros, -M_inv @ K, zeros), step(zeros, identity, -M_inv @ C, zeros)]
+    )
+    B0 = step(zeros, zeros, M_inv, zeros)
+    B1 = step(zeros, zeros, zeros, identity)
+    return A, B0, B1
+
+
+def newmark(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5, method="fast", block=16384):
+    """Integrate M u'' + C u' + K u = F(t) by Newmark's method (Eq. 7).
+
+    Average acceleration (beta = 1/4, gamma = 1/2, unconditionally stable) by
+    default; linear acceleration is beta = 1/6. The initial acceleration comes
+    from equilibrium at t = 0.
+
+    Parameters
+    ----------
+    M : ndarray, shape (n, n)
+        Mass matrix, symmetric positive definite.
+    C : ndarray, shape (n, n)
+        Damping matrix, symmetric.
+    K : ndarray, shape (n, n)
+        Stiffness matrix, symmetric positive semi-definite.
+    F : ndarray, shape (T, n)
+        Load at t_j = j dt, in the units of M times acceleration (N, N m).
+    dt : float
+        Time step in s.
+    u0, v0 : ndarray, shape (n,), optional
+        Initial displacement and velocity; zero by default.
+    beta, gamma : float, optional
+        Newmark parameters, beta > 0, gamma >= 1/2.
+    method : {"fast", "textbook"}, optional
+        "fast" runs the exact recurrence as first-order filters (see the module
+        docstring); "textbook" calls :func:`newmark_textbook`. They agree to
+        about 1e-12 relative.
+    block : int, optional
+        Steps per block of the fast path (memory and cache use only; the result
+        does not depend on it).
+
+    Returns
+    -------
+    u, v, a : ndarray, shape (T, n)
+        Displacement, velocity and acceleration at t_j.
+
+    Examples
+    --------
+    Under a constant load a damped oscillator settles at u = F / k:
+
+    >>> M, C, K = np.eye(1), 2.0 * np.eye(1), 100.0 * np.eye(1)
+    >>> u, v, a = newmark(M, C, K, np.full((20001, 1), 5.0), dt=1e-3)
+    >>> round(float(u[-1, 0]), 9)
+    0.05
+    """
+    if method == "textbook":
+        return newmark_textbook(M, C, K, F, dt, u0, v0, beta, gamma)
+    if method != "fast":
+        raise ValueError(f"method must be 'fast' or 'textbook', got {method!r}")
+    M, C, K, F, dt, u0, v0 = _check_system(M, C, K, F, dt, u0, v0, beta, gamma)
+    if isinstance(block, bool) or not isinstance(block, (int, np.integer)) or block < 1:
+        raise ValueError(f"block must be a whole number >= 1, got {block!r}")
+    n = M.shape[0]
+    A, B0, B1 = newmark_recurrence(M, C, K, dt, beta, gamma)
+    eigenvalues, W = np.linalg.eig(A)
+    # real A: eigenvalues come in exact conjugate pairs; run one of each pair, count it twice
+    keep = eigenvalues.imag >= 0
+    lam = eigenvalues[keep]
+    back = W[:, keep] * np.where(lam.imag > 0, 2.0, 1.0)  # x = Re(back @ y), shape (2n, m)
+    W_inv = np.linalg.inv(W)[keep]
+    load_now, load_next = W_inv @ B0, W_inv @ B1  # h[j+1] = load_now F[j] + load_next F[j+1]
+    M_inv = np.linalg.inv(M)
+    steps = F.shape[0]
+    u, v, a = np.empty((steps, n)), np.empty((steps, n)), np.empty((steps, n))
+    u[0], v[0] = u0, v0
+    modal = W_inv @ np.concatenate([u0, v0])  # y[0]
+    # run in blocks that stay in cache; each mode is y[j+1] = lambda y[j] + h[j+1]
+    for first in range(1, steps, block):
+        last = min(first + block, steps)
+        loads = F[first - 1 : last].T  # F[j] for j = first-1 .. last-1, shape (n, b+1)
+        drive = load_now @ loads[:, :-1] + load_next @ loads[:, 1:]  # (m, b)
+        y = np.empty_like(drive)
+        for i, root in enumerate(lam):
+            y[i], _ = scipy.signal.lfilter([1.0], [1.0, -root], drive[i], zi=[root * modal[i]])
+        modal = y[:, -1]
+        state = back.real @ y.real - back.imag @ y.imag  # (2n, b)
+        u[first:last], v[first:last] = state[:n].T, state[n:].T
+    a[:] = (F - v @ C - u @ K) @ M_inv.T  # equilibrium at every step; C, K symmetric
+    return u, v, a

@@ -1,0 +1,551 @@
+"""ISO 8608 road roughness: PSD, coherence and time signals for four wheels.
+
+Follows Section 2.1 of the paper (Eqs. 1 to 6) and ISO 8608:1995.
+Spatial frequency ``n`` is in cycles/m, temporal frequency ``f`` in Hz;
+they are related by ``f = n * speed``.
+
+Every public function here needs only numpy.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+REFERENCE_SPATIAL_FREQUENCY = 0.1
+"""n0 of ISO 8608, in cycles/m."""
+
+WAVINESS = 2.0
+"""PSD exponent w of ISO 8608 for a constant-speed road (dimensionless)."""
+
+ISO_BAND = (0.011, 2.83)
+"""Spatial frequency band of ISO 8608's classification, in cycles/m."""
+
+CLASSES = {
+    "A": 16e-6,
+    "B": 64e-6,
+    "C": 256e-6,
+    "D": 1024e-6,
+    "E": 4096e-6,
+    "F": 16384e-6,
+    "G": 65536e-6,
+    "H": 262144e-6,
+}
+"""Degree of roughness Gd(n0) in m^3 (geometric mean of each class, ISO 8608 Table 1)."""
+
+CLASS_BOUNDS = {
+    "A": (0.0, 32e-6),
+    "B": (32e-6, 128e-6),
+    "C": (128e-6, 512e-6),
+    "D": (512e-6, 2048e-6),
+    "E": (2048e-6, 8192e-6),
+    "F": (8192e-6, 32768e-6),
+    "G": (32768e-6, 131072e-6),
+    "H": (131072e-6, math.inf),
+}
+"""Lower and upper limits of Gd(n0) in m^3 per class (ISO 8608 Table 1; A has no
+lower limit and H no upper limit in the standard)."""
+
+
+def roughness_coefficient(road_class):
+    """Degree of roughness Gd(n0) of a road class, in m^3.
+
+    Parameters
+    ----------
+    road_class : str or float
+        ISO 8608 class "A".."H" (case-insensitive), or Gd(n0) itself in m^3.
+
+    Returns
+    -------
+    float
+        Gd(n0) in m^3 at n0 = 0.1 cycles/m.
+
+    Examples
+    --------
+    >>> roughness_coefficient("H")
+    0.262144
+    >>> roughness_coefficient(1e-3)
+    0.001
+    """
+    if isinstance(road_class, str):
+        key = road_class.strip().upper()
+        if key not in CLASSES:
+            raise ValueError(
+                f"road_class must be one of {', '.join(CLASSES)} (or Gd(n0) in m^3); "
+                f"got {road_class!r}"
+            )
+        return CLASSES[key]
+    if isinstance(road_class, bool) or not isinstance(road_class, (int, float, np.floating)):
+        raise TypeError(
+            f"road_class must be a class letter or Gd(n0) in m^3, got {type(road_class).__name__}"
+        )
+    value = float(road_class)
+    if not math.isfinite(value) or value <= 0:
+        raise ValueError(f"road_class as Gd(n0) must be finite and > 0 m^3, got {road_class!r}")
+    return value
+
+
+def _positive(name, value):
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    value = float(value)
+    if not math.isfinite(value) or value <= 0:
+        raise ValueError(f"{name} must be finite and > 0, got {value!r}")
+    return value
+
+
+def _frequencies(name, values):
+    values = np.asarray(values, dtype=float)
+    if not np.all(np.isfinite(values)) or np.any(values <= 0):
+        raise ValueError(f"{name} must be finite and > 0 (the PSD is infinite at 0)")
+    return values
+
+
+def spatial_psd(n, road_class):
+    """Displacement PSD of an ISO 8608 road in the spatial domain.
+
+    Gd(n) = Gd(n0) (n / n0)^-w with n0 = 0.1 cycles/m and w = 2 (ISO 8608, 5.3).
+
+    Parameters
+    ----------
+    n : array_like
+        Spatial frequency in cycles/m, > 0.
+    road_class : str or float
+        Class "A".."H" or Gd(n0) in m^3.
+
+    Returns
+    -------
+    ndarray
+        Gd(n) in m^3 (m^2 per cycle/m), same shape as `n`.
+
+    Examples
+    --------
+    >>> float(spatial_psd(0.1, "A"))  # the class's value at n0
+    1.6e-05
+    >>> float(spatial_psd(1.0, "A") / spatial_psd(0.1, "A"))  # -2 slope on log-log axes
+    0.01
+    """
+    n = _frequencies("n", n)
+    gd0 = roughness_coefficient(road_class)
+    return gd0 * (n / REFERENCE_SPATIAL_FREQUENCY) ** (-WAVINESS)
+
+
+def temporal_psd(f, speed, road_class):
+    """Displacement PSD seen by a wheel at constant speed (the paper's Eq. 1).
+
+    Gd(f) = v^(w-1) Gd(n0) (n0 / f)^w, i.e. Gd(n = f / v) / v.
+
+    Parameters
+    ----------
+    f : array_like
+        Temporal frequency in Hz, > 0.
+    speed : float
+        Vehicle speed v in m/s.
+    road_class : str or float
+        Class "A".."H" or Gd(n0) in m^3.
+
+    Returns
+    -------
+    ndarray
+        Gd(f) in m^2/Hz, same shape as `f`.
+
+    Examples
+    --------
+    The temporal PSD is the spatial one rescaled, so both hold the same variance:
+
+    >>> speed = 10.0
+    >>> f = 5.0
+    >>> bool(np.isclose(temporal_psd(f, speed, "C"), spatial_psd(f / speed, "C") / speed))
+    True
+    """
+    f = _frequencies("f", f)
+    speed = _positive("speed", speed)
+    gd0 = roughness_coefficient(road_class)
+    n0 = REFERENCE_SPATIAL_FREQUENCY
+    return speed ** (WAVINESS - 1.0) * gd0 * (n0 / f) ** WAVINESS
+
+
+def coherence(f, speed, cutoff=0.2):
+    """Coherence between left and right tracks (the paper's Eq. 3).
+
+    gamma(f) = v_l^2 / (v_l^2 + (f / v)^2), with cut-off v_l in cycles/m.
+    With the corrected Eq. 5 (see :func:`road_profile`) this is the
+    magnitude-squared coherence of the generated left and right tracks.
+
+    Parameters
+    ----------
+    f : array_like
+        Temporal frequency in Hz, >= 0.
+    speed : float
+        Vehicle speed v in m/s.
+    cutoff : float, optional
+        Cut-off spatial frequency v_l in cycles/m (0.2 in the paper).
+
+    Returns
+    -------
+    ndarray
+        gamma(f), dimensionless, in (0, 1].
+
+    Examples
+    --------
+    At the cut-off wavelength the coherence is one half:
+
+    >>> float(coherence(0.2 * 10.0, speed=10.0))
+    0.5
+    """
+    f = np.asarray(f, dtype=float)
+    if not np.all(np.isfinite(f)) or np.any(f < 0):
+        raise ValueError("f must be finite and >= 0 Hz")
+    speed = _positive("speed", speed)
+    cutoff = _positive("cutoff", cutoff)
+    return cutoff**2 / (cutoff**2 + (f / speed) ** 2)
+
+
+@dataclass(frozen=True)
+class RoadLines:
+    """The discrete spectrum behind a generated road (Eqs. 4 and 5).
+
+    Attributes
+    ----------
+    f : ndarray, shape (K,)
+        Line frequencies f_k = k / duration in Hz.
+    index : ndarray of int, shape (K,)
+        The integers k.
+    right : ndarray of complex, shape (K,)
+        Right-track complex amplitudes sqrt(2 Gd df) exp(i psi_k) in m.
+    left : ndarray of complex, shape (K,)
+        Left-track complex amplitudes: coherent part along psi_k plus the
+        incoherent part along phi_k, in m.
+    right_amplitude, coherent_amplitude, incoherent_amplitude : ndarray, shape (K,)
+        The real amplitudes of the three cosine terms in m.
+    psi, phi : ndarray, shape (K,)
+        The random phases in rad.
+    """
+
+    f: np.ndarray
+    index: np.ndarray
+    right: np.ndarray
+    left: np.ndarray
+    right_amplitude: np.ndarray
+    coherent_amplitude: np.ndarray
+    incoherent_amplitude: np.ndarray
+    psi: np.ndarray
+    phi: np.ndarray
+
+
+@dataclass(frozen=True)
+class RoadProfile:
+    """Right and left track profiles sampled in time.
+
+    Attributes
+    ----------
+    t : ndarray, shape (T,)
+        Time in s, ``t[j] = j * dt``; the signals are periodic with period duration.
+    right, left : ndarray, shape (T,)
+        Track heights z_d(t) (Eq. 4) and z_dc(t) (corrected Eq. 5) in m.
+    right_rate, left_rate : ndarray, shape (T,)
+        Their exact time derivatives in m/s.
+    speed : float
+        Vehicle speed in m/s.
+    dt : float
+        Time step in s.
+    """
+
+    t: np.ndarray
+    right: np.ndarray
+    left: np.ndarray
+    right_rate: np.ndarray
+    left_rate: np.ndarray
+    speed: float
+    dt: float
+
+    @property
+    def duration(self):
+        """Length of the periodic record in s (``len(t) * dt``)."""
+        return len(self.t) * self.dt
+
+
+def _check_grid(speed, duration, dt, band):
+    speed = _positive("speed", speed)
+    duration = _positive("duration", duration)
+    dt = _positive("dt", dt)
+    if dt >= duration:
+        raise ValueError(f"dt must be below duration: dt={dt} s, duration={duration} s")
+    steps = round(duration / dt)
+    if abs(steps * dt - duration) > 1e-9 * duration:
+        raise ValueError(
+            f"duration must be a whole number of steps dt: duration/dt = {duration / dt!r}"
+        )
+    n_low, n_high = (float(x) for x in band)
+    if not (0 < n_low < n_high and math.isfinite(n_high)):
+        raise ValueError(
+            f"band must be (n_low, n_high) cycles/m with 0 < n_low < n_high, got {band}"
+        )
+    if n_high * speed >= 1.0 / (2.0 * dt):
+        largest = 1.0 / (2.0 * n_high * speed)
+        raise ValueError(
+            f"dt={dt} s is too coarse for the road band: its top frequency "
+            f"{n_high} cycles/m x {speed} m/s = {n_high * speed:.4g} Hz must be below "
+            f"the Nyquist frequency 1/(2 dt); use dt < {largest:.6g} s"
+        )
+    return speed, duration, dt, steps, (n_low, n_high)
+
+
+def road_lines(
+    road_class, speed, duration, dt, seed=None, band=ISO_BAND, cutoff=0.2, eq5="corrected"
+):
+    """Draw the random spectrum lines of Eqs. 4 and 5.
+
+    Lines sit on f_k = k / duration (so df = 1 / duration) for every k with
+    f_k / speed inside `band`. Phases psi_k and phi_k are uniform on [0, 2 pi).
+
+    Eq. 5 as printed starts with sqrt(2 Gd df); its left track then has the PSD
+    2 Gd - Gdc, up to twice the right track's. ``eq5="corrected"`` (default) uses
+    sqrt(2 Gdc df) instead, which gives the left track the PSD Gd (isotropy) and a
+    magnitude-squared coherence gamma(f) with the right track. ``eq5="printed"``
+    keeps the paper's form, for comparison.
+
+    Parameters
+    ----------
+    road_class : str or float
+        Class "A".."H" or Gd(n0) in m^3.
+    speed : float
+        Vehicle speed in m/s.
+    duration : float
+        Record length in s; a whole number of steps `dt`.
+    dt : float
+        Time step in s.
+    seed : int or None, optional
+        Seed of ``numpy.random.default_rng``; the same seed gives the same road.
+    band : (float, float), optional
+        Spatial band (n_low, n_high) in cycles/m; ISO 8608's 0.011 to 2.83 by default.
+    cutoff : float, optional
+        Coherence cut-off v_l in cycles/m (Eq. 3).
+    eq5 : {"corrected", "printed"}, optional
+        Which form of Eq. 5 builds the left track.
+
+    Returns
+    -------
+    RoadLines
+    """
+    speed, duration, dt, _, (n_low, n_high) = _check_grid(speed, duration, dt, band)
+    if eq5 not in ("corrected", "printed"):
+        raise ValueError(f"eq5 must be 'corrected' or 'printed', got {eq5!r}")
+    df = 1.0 / duration
+    k = np.arange(math.ceil(n_low * speed * duration), math.floor(n_high * speed * duration) + 1)
+    k = k[k >= 1]
+    if k.size == 0:
+        raise ValueError("duration too short: no spectral line falls inside the road band")
+    f = k * df
+    rng = np.random.default_rng(seed)
+    psi = rng.uniform(0.0, 2.0 * np.pi, k.size)
+    phi = rng.uniform(0.0, 2.0 * np.pi, k.size)
+    gd = temporal_psd(f, speed, road_class)
+    gdc = coherence(f, speed, cutoff) * gd
+    right_amplitude = np.sqrt(2.0 * gd * df)
+    coherent_amplitude = np.sqrt(2.0 * (gdc if eq5 == "corrected" else gd) * df)
+    incoherent_amplitude = np.sqrt(2.0 * (gd - gdc) * df)
+    right = right_amplitude * np.exp(1j * psi)
+    left = coherent_amplitude * np.exp(1j * psi) + incoherent_amplitude * np.exp(1j * phi)
+    return RoadLines(
+        f, k, right, left, right_amplitude, coherent_amplitude, incoherent_amplitude, psi, phi
+    )
+
+
+def _synthesise(index, coefficients, steps):
+    """Sum_k Re(c_k exp(2 pi i k j / steps)) for j < steps, by one inverse real FFT."""
+    spectrum = np.zeros(steps // 2 + 1, dtype=complex)
+    spectrum[index] = coefficients * (steps / 2.0)
+    return np.fft.irfft(spectrum, n=steps)
+
+
+def road_profile(
+    road_class, speed, duration, dt, seed=None, band=ISO_BAND, cutoff=0.2, eq5="corrected"
+):
+    """Generate right and left track profiles in time (Eqs. 4 and 5) by inverse FFT.
+
+    The sum of cosines of Eq. 4 is evaluated exactly, in O(N log N), on the grid
+    t_j = j dt; the rates are the analytic derivatives of the same sums. See
+    :func:`road_lines` for the lines, and for why Eq. 5 is corrected by default.
+    :func:`road_profile_sum_of_cosines` is the literal (slow) reference.
+
+    Parameters
+    ----------
+    road_class : str or float
+        Class "A".."H" or Gd(n0) in m^3.
+    speed : float
+        Vehicle speed in m/s.
+    duration : float
+        Record length in s; a whole number of steps `dt`.
+    dt : float
+        Time step in s; the road band's top, n_high * speed, must be below 1/(2 dt).
+    seed : int or None, optional
+        Random seed; the same seed gives the same road.
+    band, cutoff, eq5 :
+        As in :func:`road_lines`.
+
+    Returns
+    -------
+    RoadProfile
+        ``t``, ``right``, ``left`` (m), ``right_rate``, ``left_rate`` (m/s), each shape (T,)
+        with T = duration / dt.
+
+    Examples
+    --------
+    The variance of a generated road equals the band integral of its PSD,
+    Gd(n0) n0^2 (1/n_low - 1/n_high) for w = 2, to within the line grid:
+
+    >>> p = road_profile("C", speed=10.0, duration=200.0, dt=0.01, seed=1)
+    >>> expected = CLASSES["C"] * 0.1**2 * (1 / 0.011 - 1 / 2.83)
+    >>> bool(abs(np.var(p.right) / expected - 1) < 0.1)
+    True
+    """
+    lines = road_lines(road_class, speed, duration, dt, seed, band, cutoff, eq5)
+    steps = round(duration / dt)
+    omega = 2j * np.pi * lines.f
+    right = _synthesise(lines.index, lines.right, steps)
+    left = _synthesise(lines.index, lines.left, steps)
+    right_rate = _synthesise(lines.index, omega * lines.right, steps)
+    left_rate = _synthesise(lines.index, omega * lines.left, steps)
+    t = np.arange(steps) * dt
+    return RoadProfile(t, right, left, right_rate, left_rate, float(speed), float(dt))
+
+
+def road_profile_sum_of_cosines(
+    road_class, speed, duration, dt, seed=None, band=ISO_BAND, cutoff=0.2, eq5="corrected"
+):
+    """Literal sum of cosines of Eqs. 4 and 5: the slow reference for :func:`road_profile`.
+
+    Costs O(N K) for N samples and K lines. Same arguments and result as
+    :func:`road_profile`.
+
+    Examples
+    --------
+    >>> fast = road_profile("H", 5.0, 4.0, 0.01, seed=3)
+    >>> slow = road_profile_sum_of_cosines("H", 5.0, 4.0, 0.01, seed=3)
+    >>> bool(np.allclose(fast.left, slow.left, rtol=0, atol=1e-12))
+    True
+    """
+    lines = road_lines(road_class, speed, duration, dt, seed, band, cutoff, eq5)
+    steps = round(duration / dt)
+    t = np.arange(steps) * dt
+    right = np.zeros(steps)
+    left = np.zeros(steps)
+    right_rate = np.zeros(steps)
+    left_rate = np.zeros(steps)
+    for k in range(lines.f.size):
+        w = 2.0 * np.pi * lines.f[k]
+        a, psi = lines.right_amplitude[k], lines.psi[k]
+        b, c, phi = lines.coherent_amplitude[k], lines.incoherent_amplitude[k], lines.phi[k]
+        right += a * np.cos(w * t + psi)
+        left += b * np.cos(w * t + psi) + c * np.cos(w * t + phi)
+        right_rate -= a * w * np.sin(w * t + psi)
+        left_rate -= w * (b * np.sin(w * t + psi) + c * np.sin(w * t + phi))
+    return RoadProfile(t, right, left, right_rate, left_rate, float(speed), float(dt))
+
+
+def delay(signal, dt, lag):
+    """Delay a periodic, band-limited signal by `lag` seconds exactly, by a spectral phase shift.
+
+    Returns s(t - lag) u(t - lag): the periodic signal shifted, then set to zero
+    before `lag` (Heaviside, the paper's Eq. 6). The shift is exact for any
+    `lag`, not rounded to a sample, for a signal that is a trigonometric
+    polynomial on its record (as :func:`road_profile` makes).
+
+    Parameters
+    ----------
+    signal : ndarray, shape (T,)
+        Samples s(j dt), periodic with period T dt.
+    dt : float
+        Time step in s.
+    lag : float
+        Delay in s, >= 0.
+
+    Returns
+    -------
+    ndarray, shape (T,)
+
+    Examples
+    --------
+    >>> t = np.arange(100) * 0.01
+    >>> s = np.sin(2 * np.pi * 3 * t)
+    >>> d = delay(s, 0.01, 0.0123)
+    >>> bool(np.allclose(d[t >= 0.0123], np.sin(2 * np.pi * 3 * (t[t >= 0.0123] - 0.0123))))
+    True
+    """
+    signal = np.asarray(signal, dtype=float)
+    if signal.ndim != 1 or signal.size < 2:
+        raise ValueError("signal must be 1-D with at least 2 samples")
+    dt = _positive("dt", dt)
+    lag = float(lag)
+    if not math.isfinite(lag) or lag < 0:
+        raise ValueError(f"lag must be finite and >= 0 s, got {lag!r}")
+    steps = signal.size
+    spectrum = np.fft.rfft(signal)
+    f = np.fft.rfftfreq(steps, dt)
+    shift = np.exp(-2j * np.pi * f * lag)
+    if steps % 2 == 0:
+        shift[-1] = np.cos(2 * np.pi * f[-1] * lag)  # the Nyquist bin stays real
+    shifted = np.fft.irfft(spectrum * shift, n=steps)
+    shifted[np.arange(steps) * dt < lag] = 0.0
+    return shifted
+
+
+def wheel_inputs(profile, wheelbase):
+    """Road heights and rates at the four wheels (Eq. 6).
+
+    Front right follows the right track, front left the left track; each rear
+    wheel meets what the front wheel on its side met, T = wheelbase / speed
+    later, and is at rest (zero) before T. The delay is exact (a spectral phase
+    shift), not rounded to a sample. The rear rate is the delayed front rate;
+    the step at t = T (Eq. 6's Heaviside) enters as a jump in height only.
+
+    Parameters
+    ----------
+    profile : RoadProfile
+        From :func:`road_profile`.
+    wheelbase : float
+        Distance between the axles, l = l_f + l_r, in m.
+
+    Returns
+    -------
+    z : ndarray, shape (T, 4)
+        Wheel inputs FR, FL, RL, RR in m (z_d, z_dc, z_dct, z_dt in the paper).
+    z_rate : ndarray, shape (T, 4)
+        Their time derivatives in m/s.
+
+    Examples
+    --------
+    >>> p = road_profile("H", speed=10.0, duration=10.0, dt=0.001, seed=0)
+    >>> z, z_rate = wheel_inputs(p, wheelbase=1.4)  # T = 0.14 s = 140 samples
+    >>> bool(np.allclose(z[140:, 3], z[:-140, 0]))
+    True
+    """
+    if not isinstance(profile, RoadProfile):
+        raise TypeError(f"profile must be a RoadProfile, got {type(profile).__name__}")
+    wheelbase = _positive("wheelbase", wheelbase)
+    lag = wheelbase / profile.speed
+    if lag >= profile.duration:
+        raise ValueError(
+            f"wheelbase/speed = {lag:.4g} s must be shorter than the record ({profile.duration} s)"
+        )
+    dt = profile.dt
+    z = np.column_stack(
+        [
+            profile.right,
+            profile.left,
+            delay(profile.left, dt, lag),
+            delay(profile.right, dt, lag),
+        ]
+    )
+    z_rate = np.column_stack(
+        [
+            profile.right_rate,
+            profile.left_rate,
+            delay(profile.left_rate, dt, lag),
+            delay(profile.right_rate, dt, lag),
+        ]
+    )
+    return z, z_rate

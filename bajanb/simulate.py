@@ -1,0 +1,133 @@
+"""The paper's whole routine in one call: road, full car, Newmark."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from .fullcar import BAJA, DOF_NAMES, WHEEL_NAMES, FullCarParameters, matrices, road_forces
+from .newmark import newmark
+from .road import road_profile, wheel_inputs
+
+
+class DofResponse(NamedTuple):
+    """Response of one DoF: displacement, velocity, acceleration, each shape (T,).
+
+    SI units: m, m/s, m/s^2 for translations; rad, rad/s, rad/s^2 for pitch and roll.
+    """
+
+    u: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+
+
+def dof_index(name):
+    """Column of a DoF by name ("seat", "body", "pitch", "roll", "front_right", ...).
+
+    Also accepts "z1".."z8" and the wheel abbreviations "FR", "FL", "RL", "RR".
+
+    Examples
+    --------
+    >>> dof_index("seat"), dof_index("FL"), dof_index("z8")
+    (0, 5, 7)
+    """
+    if not isinstance(name, str):
+        raise TypeError(f"name must be a str, got {type(name).__name__}")
+    key = name.strip().lower()
+    short = {"fr": "front_right", "fl": "front_left", "rl": "rear_left", "rr": "rear_right"}
+    key = short.get(key, key)
+    if key in DOF_NAMES:
+        return DOF_NAMES.index(key)
+    if key.startswith("z") and key[1:].isdigit() and 1 <= int(key[1:]) <= 8:
+        return int(key[1:]) - 1
+    raise ValueError(
+        f"name must be one of {', '.join(DOF_NAMES)} (or z1..z8, FR/FL/RL/RR), got {name!r}"
+    )
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """Time response of the full car.
+
+    Attributes
+    ----------
+    t : ndarray, shape (T,)
+        Time in s.
+    u, v, a : ndarray, shape (T, 8)
+        Displacement, velocity, acceleration of the 8 DoF (order in ``dof_names``).
+    z, z_rate : ndarray, shape (T, 4)
+        Road inputs FR, FL, RL, RR under the tires in m and m/s.
+    params : FullCarParameters
+    road_class : str or float
+    speed : float
+        m/s.
+    dt : float
+        s.
+    """
+
+    t: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    z: np.ndarray
+    z_rate: np.ndarray
+    params: FullCarParameters
+    road_class: object
+    speed: float
+    dt: float
+    dof_names: tuple = DOF_NAMES
+    wheel_names: tuple = WHEEL_NAMES
+
+    def dof(self, name):
+        """(u, v, a) of one DoF by name, see :func:`dof_index`."""
+        i = dof_index(name)
+        return DofResponse(self.u[:, i], self.v[:, i], self.a[:, i])
+
+
+def simulate(
+    road_class="H", speed=10.0, duration=20.0, dt=1e-3, params=BAJA, seed=0, method="fast"
+):
+    """Response of the full car to an ISO 8608 road at constant speed.
+
+    Builds the road (Eqs. 4 and corrected 5), the wheel inputs with the rear
+    delay (Eq. 6), the matrices of Eq. 7 and integrates by Newmark (average
+    acceleration), starting at rest at t = 0 as in the paper.
+
+    Parameters
+    ----------
+    road_class : str or float, optional
+        ISO 8608 class "A".."H" or Gd(n0) in m^3; "H" is the paper's case.
+    speed : float, optional
+        Vehicle speed in m/s (the paper does not state one; 10 m/s = 36 km/h here).
+    duration : float, optional
+        Simulated time in s, a whole number of steps.
+    dt : float, optional
+        Time step in s.
+    params : FullCarParameters, optional
+        Table 2's car by default.
+    seed : int, optional
+        Road seed.
+    method : {"fast", "textbook"}, optional
+        Newmark implementation, see :func:`bajanb.newmark.newmark`.
+
+    Returns
+    -------
+    SimulationResult
+
+    Examples
+    --------
+    >>> r = simulate("C", speed=10.0, duration=10.0, dt=1e-3)
+    >>> r.u.shape, r.dof("seat").a.shape
+    ((10000, 8), (10000,))
+    """
+    if not isinstance(params, FullCarParameters):
+        raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
+    profile = road_profile(road_class, speed, duration, dt, seed=seed)
+    z, z_rate = wheel_inputs(profile, params.wheelbase)
+    M, C, K = matrices(params)
+    u, v, a = newmark(M, C, K, road_forces(params, z, z_rate), profile.dt, method=method)
+    return SimulationResult(
+        profile.t, u, v, a, z, z_rate, params, road_class, profile.speed, profile.dt
+    )

@@ -1,0 +1,140 @@
+"""bajanb benchmarks: speed ratios measured in one run on one machine.
+
+    python benchmarks/run.py            # full run, writes benchmarks/RESULTS.md
+    python benchmarks/run.py --quick    # small sizes, checks the benchmarks still work (CI)
+
+Each figure is the median of several repeats; ratios compare medians from the same run.
+These are not tests: nothing here fails on a slow machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+import bajanb  # noqa: E402
+from bajanb.road import road_profile, road_profile_sum_of_cosines  # noqa: E402
+
+
+def median_time(function, repeats):
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def baja_forces(steps, dt=1e-3):
+    profile = road_profile("H", 10.0, steps * dt, dt, seed=0)
+    z, z_rate = bajanb.wheel_inputs(profile, bajanb.BAJA.wheelbase)
+    M, C, K = bajanb.matrices()
+    return M, C, K, bajanb.road_forces(bajanb.BAJA, z, z_rate)
+
+
+def bench_newmark(quick):
+    steps = 20_000 if quick else 300_000
+    M, C, K, F = baja_forces(steps)
+    repeats = 1 if quick else 3
+    slow = median_time(lambda: bajanb.newmark_textbook(M, C, K, F, 1e-3), repeats)
+    fast = median_time(lambda: bajanb.newmark(M, C, K, F, 1e-3), repeats * 2 + 1)
+    u_fast = bajanb.newmark(M, C, K, F, 1e-3)[0]
+    u_slow = bajanb.newmark_textbook(M, C, K, F, 1e-3)[0] if quick else None
+    note = ""
+    if u_slow is not None:
+        note = f"max rel. diff {np.abs(u_fast - u_slow).max() / np.abs(u_slow).max():.1e}"
+    return [
+        (f"Newmark textbook loop, 8 DoF, {steps:,} steps", slow, ""),
+        ("Newmark fast path, same case", fast, note),
+        ("ratio textbook / fast", slow / fast, "target >= 30"),
+    ]
+
+
+def bench_road(quick):
+    duration = 60.0 if quick else 3600.0
+    dt = 1e-3
+    steps = round(duration / dt)
+    repeats = 3 if quick else 5
+    profile = median_time(lambda: road_profile("H", 10.0, duration, dt, seed=0), repeats)
+    spectrum = np.random.default_rng(0).standard_normal(steps // 2 + 1) * (1 + 1j)
+    irfft = median_time(lambda: np.fft.irfft(spectrum, n=steps), repeats)
+    return [
+        (f"road_profile, {duration:g} s at 1 kHz", profile, ""),
+        ("one numpy.fft.irfft of the same length", irfft, ""),
+        ("ratio road_profile / irfft", profile / irfft, "target <= about 8"),
+    ]
+
+
+def bench_sum_of_cosines(quick):
+    # T samples by K lines: 120,000 x ~17,000 in full mode
+    speed, dt = 10.0, 1e-3
+    duration = 2.0 if quick else 600.0
+    if not quick:
+        # 120,000 samples: dt = 5 ms over 600 s; lines 0.011..2.83 cycles/m x 10 m/s x 600 s
+        dt = 5e-3
+    kwargs = dict(road_class="H", speed=speed, duration=duration, dt=dt, seed=0)
+    lines = bajanb.road.road_lines(**kwargs).f.size
+    steps = round(duration / dt)
+    fast = median_time(lambda: road_profile(**kwargs), 5)
+    slow = median_time(lambda: road_profile_sum_of_cosines(**kwargs), 1)
+    a, b = road_profile(**kwargs), road_profile_sum_of_cosines(**kwargs)
+    diff = np.abs(a.left - b.left).max() / np.abs(b.left).max()
+    return [
+        (f"literal sum of cosines, {steps:,} samples x {lines:,} lines", slow, ""),
+        ("FFT synthesis, same case", fast, f"max rel. diff {diff:.1e}"),
+        ("ratio sum of cosines / FFT", slow / fast, ""),
+    ]
+
+
+def machine():
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return (
+        f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, numpy {np.__version__}"
+    )
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="small sizes, for CI")
+    parser.add_argument("--output", type=Path, default=None, help="markdown file to write")
+    args = parser.parse_args(argv)
+    rows = []
+    for bench in (bench_newmark, bench_road, bench_sum_of_cosines):
+        rows += bench(args.quick)
+    lines = [
+        f"Measured {time.strftime('%Y-%m-%d')} on {machine()}"
+        + (" (quick mode: small sizes, not for quoting)" if args.quick else ""),
+        "",
+        "| benchmark | median | note |",
+        "| --- | ---: | --- |",
+    ]
+    for name, value, note in rows:
+        shown = f"{value:.1f}x" if name.startswith("ratio") else f"{value * 1e3:.1f} ms"
+        lines.append(f"| {name} | {shown} | {note} |")
+    text = "\n".join(lines) + "\n"
+    print(text)
+    output = args.output or (None if args.quick else ROOT / "benchmarks" / "RESULTS.md")
+    if output is not None:
+        output.write_text(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
