@@ -15,6 +15,8 @@ from .fullcar import (
     matrices,
     road_forces,
     static_wheel_loads,
+    suspension_travel,
+    tire_forces,
 )
 from .modal import Modes, free_vibration, modal_analysis
 from .newmark import newmark, newmark_recurrence, newmark_textbook
@@ -60,6 +62,8 @@ __all__ = [
     "simulate",
     "spatial_psd",
     "static_wheel_loads",
+    "suspension_travel",
+    "tire_forces",
     "temporal_psd",
     "wheel_inputs",
 ]

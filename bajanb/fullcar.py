@@ -303,3 +303,74 @@ def static_wheel_loads(params=BAJA, gravity=GRAVITY):
     weights[[0, 1, 4, 5, 6, 7]] = -np.diag(M)[[0, 1, 4, 5, 6, 7]] * gravity
     static = np.linalg.solve(K, weights)
     return -tire_stiffness(params) * static[4:]
+
+
+def suspension_travel(params, u):
+    """Suspension deflection per corner, body point minus wheel, in m.
+
+    Positive when the suspension extends (body corner moves up relative to the wheel).
+
+    Parameters
+    ----------
+    params : FullCarParameters
+    u : ndarray, shape (T, 8)
+        DoF displacements (order of :func:`matrices`).
+
+    Returns
+    -------
+    ndarray, shape (T, 4)
+        FR, FL, RL, RR, in m.
+
+    Examples
+    --------
+    >>> u = np.zeros((1, 8)); u[0, 1] = 0.01  # body up 1 cm, wheels still
+    >>> suspension_travel(BAJA, u).round(6).tolist()
+    [[0.01, 0.01, 0.01, 0.01]]
+    """
+    _check_params(params)
+    u = np.asarray(u, dtype=float)
+    if u.ndim != 2 or u.shape[1] != 8:
+        raise ValueError(f"u must have shape (T, 8), got {u.shape}")
+    rows, _, _ = _links(params)
+    return u @ rows[1:].T
+
+
+def tire_forces(params, u, v, z, z_rate, gravity=GRAVITY):
+    """Total vertical force of each tire on its wheel, static load included, in N.
+
+    F = F_static + k_t (z_road - z_wheel) + c_t (dz_road/dt - dz_wheel/dt), positive
+    in compression. A linear tire can go below zero: it would have to pull the
+    wheel down, which a real tire cannot (the wheel leaves the ground).
+
+    Parameters
+    ----------
+    params : FullCarParameters
+    u, v : ndarray, shape (T, 8)
+        DoF displacements (m, rad) and velocities (m/s, rad/s).
+    z, z_rate : ndarray, shape (T, 4)
+        Road inputs FR, FL, RL, RR in m and m/s.
+    gravity : float, optional
+        m/s^2.
+
+    Returns
+    -------
+    ndarray, shape (T, 4)
+        FR, FL, RL, RR in N.
+
+    Examples
+    --------
+    At rest on a flat road each tire carries its static load:
+
+    >>> zeros8, zeros4 = np.zeros((1, 8)), np.zeros((1, 4))
+    >>> bool(np.allclose(tire_forces(BAJA, zeros8, zeros8, zeros4, zeros4), static_wheel_loads()))
+    True
+    """
+    _check_params(params)
+    u, v = np.asarray(u, dtype=float), np.asarray(v, dtype=float)
+    z, z_rate = np.asarray(z, dtype=float), np.asarray(z_rate, dtype=float)
+    if u.shape != v.shape or u.ndim != 2 or u.shape[1] != 8:
+        raise ValueError(f"u and v must have the same shape (T, 8), got {u.shape}, {v.shape}")
+    if z.shape != (u.shape[0], 4) or z_rate.shape != z.shape:
+        raise ValueError(f"z and z_rate must have shape ({u.shape[0]}, 4)")
+    dynamic = tire_stiffness(params) * (z - u[:, 4:]) + tire_damping(params) * (z_rate - v[:, 4:])
+    return static_wheel_loads(params, gravity) + dynamic

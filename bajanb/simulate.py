@@ -7,7 +7,16 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .fullcar import BAJA, DOF_NAMES, WHEEL_NAMES, FullCarParameters, matrices, road_forces
+from .fullcar import (
+    BAJA,
+    DOF_NAMES,
+    WHEEL_NAMES,
+    FullCarParameters,
+    matrices,
+    road_forces,
+    suspension_travel,
+    tire_forces,
+)
 from .newmark import newmark
 from .road import road_profile, wheel_inputs
 
@@ -79,6 +88,19 @@ class SimulationResult:
     dt: float
     dof_names: tuple = DOF_NAMES
     wheel_names: tuple = WHEEL_NAMES
+
+    @property
+    def tire_force(self):
+        """Total tire forces FR, FL, RL, RR in N, static load included, shape (T, 4).
+
+        Below zero where a linear tire would have to pull its wheel down.
+        """
+        return tire_forces(self.params, self.u, self.v, self.z, self.z_rate)
+
+    @property
+    def suspension_travel(self):
+        """Suspension deflections FR, FL, RL, RR in m, shape (T, 4), extension positive."""
+        return suspension_travel(self.params, self.u)
 
     def dof(self, name):
         """(u, v, a) of one DoF by name, see :func:`dof_index`."""
