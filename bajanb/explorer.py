@@ -172,6 +172,7 @@ def show_seat_response(road_class="H", speed_kmh=36.0, stiffness_scale=1.0, damp
         xlim=(0.2, 100),
         title=f"k x {stiffness_scale:g}, c x {damping_scale:g}",
     )
+    ax_psd.set_ylim(response.psd.max() * 1e-6, response.psd.max() * 10)
     ax_psd.grid(True, which="both", lw=0.3)
     fig.tight_layout()
     plt.show()

@@ -198,7 +198,9 @@ def newmark(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5, method="fast
     method : {"fast", "textbook"}, optional
         "fast" runs the exact recurrence as first-order filters (see the module
         docstring); "textbook" calls :func:`newmark_textbook`. They agree to
-        about 1e-12 relative.
+        better than 1e-9 relative (about 1e-11 on the Baja car). Where the step
+        matrix is nearly defective (an eigenvector condition number above 1e5,
+        e.g. exact critical damping) "fast" falls back to the textbook loop.
     block : int, optional
         Steps per block of the fast path (memory and cache use only; the result
         does not depend on it).
@@ -227,27 +229,46 @@ def newmark(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5, method="fast
     n = M.shape[0]
     A, B0, B1 = newmark_recurrence(M, C, K, dt, beta, gamma)
     eigenvalues, W = np.linalg.eig(A)
-    # real A: eigenvalues come in exact conjugate pairs; run one of each pair, count it twice
-    keep = eigenvalues.imag >= 0
-    lam = eigenvalues[keep]
-    back = W[:, keep] * np.where(lam.imag > 0, 2.0, 1.0)  # x = Re(back @ y), shape (2n, m)
-    W_inv = np.linalg.inv(W)[keep]
-    load_now, load_next = W_inv @ B0, W_inv @ B1  # h[j+1] = load_now F[j] + load_next F[j+1]
-    M_inv = np.linalg.inv(M)
+    if np.linalg.cond(W) > 1e5:  # (nearly) defective step matrix, e.g. critical damping
+        return newmark_textbook(M, C, K, F, dt, u0, v0, beta, gamma)
+    W_inv = np.linalg.inv(W)
+    loaded = np.flatnonzero(np.any(F != 0, axis=0))  # DoF that carry a load (the wheels)
+    # A is real: its eigenvalues are real (overdamped modes, run as real filters) or come in
+    # exact conjugate pairs (run one of each pair as a complex filter, counted twice)
+    groups = []
+    for select, weight in ((eigenvalues.imag == 0, 1.0), (eigenvalues.imag > 0, 2.0)):
+        lam = eigenvalues[select]
+        cast = np.real if weight == 1.0 else np.asarray
+        groups.append(
+            (
+                cast(lam),
+                cast(W[:, select]) * weight,  # x = Re(back @ y)
+                cast(W_inv[select] @ B0[:, loaded]),  # h[j+1] = now F[j] + next F[j+1]
+                cast(W_inv[select] @ B1[:, loaded]),
+                cast(W_inv[select] @ np.concatenate([u0, v0])),  # y[0]
+            )
+        )
     steps = F.shape[0]
+    M_inv_T = np.linalg.inv(M).T
     u, v, a = np.empty((steps, n)), np.empty((steps, n)), np.empty((steps, n))
     u[0], v[0] = u0, v0
-    modal = W_inv @ np.concatenate([u0, v0])  # y[0]
+    a[0] = (F[0] - v0 @ C - u0 @ K) @ M_inv_T  # equilibrium at t = 0
     # run in blocks that stay in cache; each mode is y[j+1] = lambda y[j] + h[j+1]
     for first in range(1, steps, block):
         last = min(first + block, steps)
-        loads = F[first - 1 : last].T  # F[j] for j = first-1 .. last-1, shape (n, b+1)
-        drive = load_now @ loads[:, :-1] + load_next @ loads[:, 1:]  # (m, b)
-        y = np.empty_like(drive)
-        for i, root in enumerate(lam):
-            y[i], _ = scipy.signal.lfilter([1.0], [1.0, -root], drive[i], zi=[root * modal[i]])
-        modal = y[:, -1]
-        state = back.real @ y.real - back.imag @ y.imag  # (2n, b)
-        u[first:last], v[first:last] = state[:n].T, state[n:].T
-    a[:] = (F - v @ C - u @ K) @ M_inv.T  # equilibrium at every step; C, K symmetric
+        loads = np.ascontiguousarray(F[first - 1 : last, loaded].T)  # F[first-1 .. last-1]
+        state = np.zeros((last - first, 2 * n))  # rows (u, v) at t_first .. t_last-1
+        for number, (lam, back, now, next_, y0) in enumerate(groups):
+            drive = now @ loads[:, :-1] + next_ @ loads[:, 1:]  # (modes, b)
+            y = np.empty_like(drive)
+            for i, root in enumerate(lam):
+                y[i], _ = scipy.signal.lfilter([1.0], [1.0, -root], drive[i], zi=[root * y0[i]])
+            groups[number] = (lam, back, now, next_, y[:, -1])
+            if np.iscomplexobj(y):  # Re(back @ y) as one real product
+                state += np.vstack([y.real, y.imag]).T @ np.vstack([back.real.T, -back.imag.T])
+            else:
+                state += y.T @ back.T
+        u[first:last], v[first:last] = state[:, :n], state[:, n:]
+        # equilibrium at every step gives the acceleration; C and K are symmetric
+        a[first:last] = (F[first:last] - state[:, n:] @ C - state[:, :n] @ K) @ M_inv_T
     return u, v, a

@@ -13,11 +13,13 @@ import argparse
 import os
 import platform
 import statistics
+import subprocess
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
+import scipy.signal
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -42,21 +44,84 @@ def baja_forces(steps, dt=1e-3):
     return M, C, K, bajanb.road_forces(bajanb.BAJA, z, z_rate)
 
 
+def straightforward_newmark(M, C, K, F, dt, beta=0.25, gamma=0.5):
+    """The plain per-step numpy loop a student would write (precomputed inverse of K_eff)."""
+    n = M.shape[0]
+    u, v, a = np.zeros((len(F), n)), np.zeros((len(F), n)), np.zeros((len(F), n))
+    a[0] = np.linalg.solve(M, F[0])
+    k_eff_inv = np.linalg.inv(K + M / (beta * dt**2) + gamma * C / (beta * dt))
+    for j in range(len(F) - 1):
+        rhs = (
+            F[j + 1]
+            + M @ (u[j] / (beta * dt**2) + v[j] / (beta * dt) + (0.5 / beta - 1) * a[j])
+            + C
+            @ (
+                gamma / (beta * dt) * u[j]
+                + (gamma / beta - 1) * v[j]
+                + dt / 2 * (gamma / beta - 2) * a[j]
+            )
+        )
+        u[j + 1] = k_eff_inv @ rhs
+        a[j + 1] = (u[j + 1] - u[j]) / (beta * dt**2) - v[j] / (beta * dt) - (0.5 / beta - 1) * a[j]
+        v[j + 1] = v[j] + dt * ((1 - gamma) * a[j] + gamma * a[j + 1])
+    return u, v, a
+
+
 def bench_newmark(quick):
     steps = 20_000 if quick else 300_000
     M, C, K, F = baja_forces(steps)
     repeats = 1 if quick else 3
-    slow = median_time(lambda: bajanb.newmark_textbook(M, C, K, F, 1e-3), repeats)
+    plain = median_time(lambda: straightforward_newmark(M, C, K, F, 1e-3), repeats)
+    textbook = median_time(lambda: bajanb.newmark_textbook(M, C, K, F, 1e-3), repeats)
     fast = median_time(lambda: bajanb.newmark(M, C, K, F, 1e-3), repeats * 2 + 1)
     u_fast = bajanb.newmark(M, C, K, F, 1e-3)[0]
-    u_slow = bajanb.newmark_textbook(M, C, K, F, 1e-3)[0] if quick else None
-    note = ""
-    if u_slow is not None:
-        note = f"max rel. diff {np.abs(u_fast - u_slow).max() / np.abs(u_slow).max():.1e}"
+    u_plain = straightforward_newmark(M, C, K, F, 1e-3)[0]
+    diff = np.abs(u_fast - u_plain).max() / np.abs(u_plain).max()
+    t = np.arange(steps) * 1e-3
+    n = M.shape[0]
+    M_inv = np.linalg.inv(M)
+    system = scipy.signal.StateSpace(
+        np.block([[np.zeros((n, n)), np.eye(n)], [-M_inv @ K, -M_inv @ C]]),
+        np.vstack([np.zeros((n, n)), M_inv]),
+        np.hstack([np.eye(n), np.zeros((n, n))]),
+        np.zeros((n, n)),
+    )
+    lsim = median_time(lambda: scipy.signal.lsim(system, F, t), repeats)
     return [
-        (f"Newmark textbook loop, 8 DoF, {steps:,} steps", slow, ""),
-        ("Newmark fast path, same case", fast, note),
-        ("ratio textbook / fast", slow / fast, "target >= 30"),
+        (f"Newmark, plain per-step numpy loop, 8 DoF, {steps:,} steps", plain, ""),
+        ("Newmark, bajanb.newmark_textbook (Rao's loop)", textbook, ""),
+        ("Newmark, bajanb.newmark fast path", fast, f"max rel. diff to plain loop {diff:.1e}"),
+        ("scipy.signal.lsim, same system and input", lsim, "exact ZOH/FOH, not Newmark"),
+        ("ratio plain loop / fast path", plain / fast, "target >= 30"),
+        ("ratio textbook loop / fast path", textbook / fast, ""),
+        ("ratio lsim / fast path", lsim / fast, ""),
+    ]
+
+
+def bench_slider(quick):
+    from bajanb.explorer import seat_response
+
+    seat_response("H", 36.0)  # warm-up
+    update = median_time(lambda: seat_response("G", 37.0, 1.1, 0.9), 5 if quick else 21)
+    return [("explorer update (20 s at 1 kHz, compute only)", update, "target < 150 ms")]
+
+
+def bench_notebooks(quick):
+    if quick:
+        return []
+    start = time.perf_counter()
+    subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "notebooks"],
+        cwd=ROOT,
+        check=True,
+        capture_output=True,
+    )
+    return [
+        (
+            "notebook suite under nbval (all notebooks)",
+            time.perf_counter() - start,
+            "target < 120 s",
+        )
     ]
 
 
@@ -116,7 +181,7 @@ def main(argv=None):
     parser.add_argument("--output", type=Path, default=None, help="markdown file to write")
     args = parser.parse_args(argv)
     rows = []
-    for bench in (bench_newmark, bench_road, bench_sum_of_cosines):
+    for bench in (bench_newmark, bench_road, bench_sum_of_cosines, bench_slider, bench_notebooks):
         rows += bench(args.quick)
     lines = [
         f"Measured {time.strftime('%Y-%m-%d')} on {machine()}"
@@ -126,7 +191,12 @@ def main(argv=None):
         "| --- | ---: | --- |",
     ]
     for name, value, note in rows:
-        shown = f"{value:.1f}x" if name.startswith("ratio") else f"{value * 1e3:.1f} ms"
+        if name.startswith("ratio"):
+            shown = f"{value:.1f}x"
+        elif value >= 10:
+            shown = f"{value:.1f} s"
+        else:
+            shown = f"{value * 1e3:.1f} ms"
         lines.append(f"| {name} | {shown} | {note} |")
     text = "\n".join(lines) + "\n"
     print(text)

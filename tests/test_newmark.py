@@ -160,3 +160,16 @@ def test_fast_path_does_not_depend_on_block_size():
         assert np.abs(newmark(M, C, K, F, 1e-3, block=block)[0] - reference).max() < 1e-12
     with pytest.raises(ValueError, match="block"):
         newmark(M, C, K, F, 1e-3, block=0)
+
+
+def test_critically_damped_oscillator_falls_back_and_stays_exact():
+    """Exact critical damping makes the step matrix defective: the loop takes over."""
+    M, K = np.eye(1), 4 * np.pi**2 * np.eye(1)
+    C = 2 * np.sqrt(K * M)  # zeta = 1
+    F = np.zeros((2001, 1))
+    fast = newmark(M, C, K, F, 1e-3, u0=[1.0])[0]
+    slow = newmark_textbook(M, C, K, F, 1e-3, u0=[1.0])[0]
+    assert np.array_equal(fast, slow)  # the very same loop ran
+    t = np.arange(2001) * 1e-3
+    omega = 2 * np.pi
+    assert np.abs(fast[:, 0] - (1 + omega * t) * np.exp(-omega * t)).max() < 1e-5
