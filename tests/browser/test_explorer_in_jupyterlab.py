@@ -48,7 +48,13 @@ def jupyterlab(tmp_path):
     """A JupyterLab server on a copy of notebook 05; yields its base URL, then stops it."""
     work = tmp_path / "work"
     work.mkdir()
-    shutil.copy(NOTEBOOK, work / NOTEBOOK.name)  # Lab autosaves: never serve the original
+    # Lab autosaves: never serve the original. Outputs are cleared, so what the test reads
+    # can only come from the live kernel.
+    notebook = json.loads(NOTEBOOK.read_text())
+    for cell in notebook["cells"]:
+        if cell["cell_type"] == "code":
+            cell["outputs"], cell["execution_count"] = [], None
+    (work / NOTEBOOK.name).write_text(json.dumps(notebook))
     settings = tmp_path / "settings"
     notification = settings / "@jupyterlab" / "apputils-extension"
     notification.mkdir(parents=True)
@@ -126,10 +132,13 @@ def wait_for_change(page, before, timeout=60.0):
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         now = readout_and_image(page)
-        if now[0] and now[1] and now != before:
+        if now[0] and now[1] and now[0] != before[0] and now[1] != before[1]:
             return now
         page.wait_for_timeout(250)
-    raise AssertionError(f"the explorer did not update within {timeout} s (still {before[0]!r})")
+    raise AssertionError(
+        f"the explorer's figure and readout did not both change within {timeout} s "
+        f"(readout still {before[0]!r})"
+    )
 
 
 def run_all_cells(page, attempts=5):
