@@ -3,9 +3,21 @@ subjected to excitation by irregular road profile".
 
 Modules, one physical concept each: :mod:`bajanb.road` (ISO 8608 road, Eqs. 1-6),
 :mod:`bajanb.fullcar` (8-DoF model, Table 2), :mod:`bajanb.modal` (Tables 4, 5),
-:mod:`bajanb.newmark` (Newmark integration), :mod:`bajanb.simulate` (all of it in one call).
+:mod:`bajanb.newmark` (Newmark integration), :mod:`bajanb.simulate` (all of it in one call),
+:mod:`bajanb.comfort` (ISO 2631-1) and :mod:`bajanb.spectral` (frequency-domain response).
 """
 
+from .comfort import (
+    comfort_reaction,
+    crest_factor,
+    health_guidance,
+    mtvv,
+    rms,
+    running_rms,
+    vdv,
+    weight,
+    weighting_response,
+)
 from .fullcar import (
     BAJA,
     DOF_NAMES,
@@ -33,11 +45,25 @@ from .road import (
     wheel_inputs,
 )
 from .simulate import SimulationResult, dof_index, simulate
+from .spectral import acceleration_rms, comfort_map, receptance, spectral_response
 
 __version__ = "0.1.0"
 
 __all__ = [
     "BAJA",
+    "acceleration_rms",
+    "comfort_map",
+    "comfort_reaction",
+    "crest_factor",
+    "health_guidance",
+    "mtvv",
+    "receptance",
+    "rms",
+    "running_rms",
+    "spectral_response",
+    "vdv",
+    "weight",
+    "weighting_response",
     "CLASS_BOUNDS",
     "CLASSES",
     "DOF_NAMES",

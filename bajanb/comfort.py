@@ -1,0 +1,452 @@
+"""Human response to whole-body vibration per ISO 2631-1:1997.
+
+Frequency weightings (Annex A, as realised in ISO 8041), the basic and
+additional evaluation methods (clause 6: r.m.s., running r.m.s., MTVV, VDV,
+crest factor), comfort reactions (Annex C) and the health guidance caution zone
+with its time dependence (Annex B). Accelerations in m/s^2, times in s.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.signal
+
+WEIGHTINGS = {
+    "Wk": dict(f1=0.4, f2=100.0, f3=12.5, f4=12.5, q4=0.63, f5=2.37, q5=0.91, f6=3.35, q6=0.91),
+    "Wd": dict(f1=0.4, f2=100.0, f3=2.0, f4=2.0, q4=0.63, f5=None, q5=None, f6=None, q6=None),
+    "Wf": dict(
+        f1=0.08, f2=0.63, f3=math.inf, f4=0.25, q4=0.86, f5=0.0625, q5=0.80, f6=0.1, q6=0.80
+    ),
+}
+"""ISO 2631-1 Table A.2 parameters (Hz): Wk vertical seated, Wd horizontal, Wf motion sickness."""
+
+COMFORT_BANDS = (
+    ("not uncomfortable", 0.0, 0.315),
+    ("a little uncomfortable", 0.315, 0.63),
+    ("fairly uncomfortable", 0.5, 1.0),
+    ("uncomfortable", 0.8, 1.6),
+    ("very uncomfortable", 1.25, 2.5),
+    ("extremely uncomfortable", 2.0, math.inf),
+)
+"""ISO 2631-1 Annex C.2.3: overall weighted acceleration (m/s^2) and likely reaction (the
+bands overlap on purpose)."""
+
+HEALTH_ZONE_RMS_8H = (0.45, 0.90)
+"""Health guidance caution zone of Annex B (Figure B.1, Eq. B.1), weighted r.m.s. in m/s^2
+at 8 h, as read from the figure; scaled to other durations by a_w T^(1/2) = constant."""
+
+HEALTH_ZONE_VDV = (8.5, 17.0)
+"""Health guidance caution zone in vibration dose value, m/s^1.75 (Annex B.3.1)."""
+
+_Q1 = 1.0 / math.sqrt(2.0)
+
+
+def _check_curve(curve):
+    if curve not in WEIGHTINGS:
+        raise ValueError(f"curve must be one of {', '.join(WEIGHTINGS)}, got {curve!r}")
+    return WEIGHTINGS[curve]
+
+
+def _sections(curve, omega=lambda w: w):
+    """Analog (b, a) polynomials in s of each factor, corner frequencies mapped by `omega`."""
+    p = _check_curve(curve)
+
+    def w(f):
+        return omega(2.0 * math.pi * f)
+
+    w1, w2, w4 = w(p["f1"]), w(p["f2"]), w(p["f4"])
+    sections = [
+        ([1.0, 0.0, 0.0], [1.0, w1 / _Q1, w1**2]),  # high-pass band limit Hh
+        ([w2**2], [1.0, w2 / _Q1, w2**2]),  # low-pass band limit Hl
+    ]
+    numerator = [1.0 / w(p["f3"]), 1.0] if math.isfinite(p["f3"]) else [1.0]
+    sections.append((numerator, [1.0 / w4**2, 1.0 / (p["q4"] * w4), 1.0]))  # transition Ht
+    if p["f5"] is not None:  # upward step Hs
+        w5, w6 = w(p["f5"]), w(p["f6"])
+        sections.append(([1.0, w5 / p["q5"], w5**2], [1.0, w6 / p["q6"], w6**2]))
+    return sections
+
+
+def weighting_response(f, curve="Wk"):
+    """Complex frequency response of an ISO 2631-1 weighting (Annex A, Eqs. A.1 to A.6).
+
+    H(s) = Hh(s) Hl(s) Ht(s) Hs(s) at s = i 2 pi f, with Hh, Hl Butterworth band
+    limits (Q1 = 1/sqrt(2)), Ht the acceleration-velocity transition and Hs the
+    upward step (not in Wd).
+
+    Parameters
+    ----------
+    f : array_like
+        Frequency in Hz, >= 0.
+    curve : {"Wk", "Wd", "Wf"}, optional
+
+    Returns
+    -------
+    ndarray of complex, same shape as `f`
+        Dimensionless weighting factor.
+
+    Examples
+    --------
+    Wk near its plateau, and at the table values of ISO 2631-1 Table 3 (1 and 8 Hz):
+
+    >>> np.round(np.abs(weighting_response([1.0, 8.0], "Wk")), 3).tolist()
+    [0.482, 1.036]
+    """
+    f = np.asarray(f, dtype=float)
+    if not np.all(np.isfinite(f)) or np.any(f < 0):
+        raise ValueError("f must be finite and >= 0 Hz")
+    s = 2j * np.pi * f
+    response = np.ones_like(s)
+    for b, a in _sections(curve):
+        response = response * np.polyval(b, s) / np.polyval(a, s)
+    return response
+
+
+@dataclass(frozen=True)
+class DigitalWeighting:
+    """A digital realisation of a weighting for one sampling rate (see :func:`weighting_filter`).
+
+    Attributes
+    ----------
+    fs : float
+        Sampling rate of the signal in Hz.
+    factor : int
+        Oversampling factor L: the IIR runs at L fs.
+    sos : ndarray, shape (S, 6)
+        Second-order sections at L fs (bilinear transform, each corner prewarped).
+    interpolator : ndarray, shape (2 D L + 1,)
+        Linear-phase FIR that interpolates the signal to L fs (gain L); empty for L = 1.
+    curve : str
+    """
+
+    fs: float
+    factor: int
+    sos: np.ndarray
+    interpolator: np.ndarray
+    curve: str
+
+
+def _bilinear_sos(curve, fs):
+    sos = []
+    for b, a in _sections(curve, lambda w: 2.0 * fs * math.tan(w / (2.0 * fs))):
+        bz, az = scipy.signal.bilinear(b, a, fs=fs)
+        bz = np.concatenate([bz, np.zeros(3 - bz.size)])
+        az = np.concatenate([az, np.zeros(3 - az.size)])
+        sos.append(np.concatenate([bz / az[0], az / az[0]]))
+    return np.array(sos)
+
+
+def weighting_filter(fs, curve="Wk", tolerance=0.005):
+    """Design the digital weighting used by :func:`weight`.
+
+    How: each analog factor of Annex A goes through the bilinear transform with
+    its corner frequencies prewarped (``scipy.signal.bilinear``). The transform
+    still compresses frequencies near Nyquist, so the filter runs at L fs, with
+    L the smallest power of two whose magnitude error against
+    :func:`weighting_response` stays below `tolerance` (0.5 %) up to fs/4. The
+    signal reaches L fs through a linear-phase Kaiser FIR interpolator (flat to
+    about 1e-5 up to fs/4) and comes back by keeping every L-th sample. The
+    whole chain matches the analog magnitude within 1 % up to fs/4.
+
+    Parameters
+    ----------
+    fs : float
+        Sampling rate in Hz, > 0.
+    curve : {"Wk", "Wd", "Wf"}, optional
+    tolerance : float, optional
+        Allowed relative magnitude error of the IIR part up to fs/4.
+
+    Returns
+    -------
+    DigitalWeighting
+    """
+    fs = _positive("fs", fs)
+    _check_curve(curve)
+    f = np.geomspace(min(0.01, fs / 400), fs / 4, 800)
+    analog = np.abs(weighting_response(f, curve))
+    for factor in (1, 2, 4, 8, 16, 32, 64):
+        sos = _bilinear_sos(curve, fs * factor)
+        _, digital = scipy.signal.sosfreqz(sos, worN=f, fs=fs * factor)
+        if np.max(np.abs(np.abs(digital) / analog - 1)) < tolerance:
+            break
+    half = 8  # interpolator half-length in input samples
+    interpolator = np.array([])
+    if factor > 1:
+        taps = 2 * half * factor + 1
+        interpolator = scipy.signal.firwin(taps, 1.0 / factor, window=("kaiser", 10.0)) * factor
+    return DigitalWeighting(float(fs), factor, sos, interpolator, curve)
+
+
+def digital_response(f, weighting):
+    """Frequency response of a :class:`DigitalWeighting` at f (Hz), complex.
+
+    Includes the interpolator's (linear-phase, aligned) response, so it is what
+    :func:`weight` does to a sinusoid of frequency f below fs/2.
+    """
+    f = np.asarray(f, dtype=float)
+    rate = weighting.fs * weighting.factor
+    _, response = scipy.signal.sosfreqz(weighting.sos, worN=f, fs=rate)
+    if weighting.factor > 1:
+        _, fir = scipy.signal.freqz(weighting.interpolator, worN=f, fs=rate)
+        delay = (weighting.interpolator.size - 1) / 2 / rate
+        response = response * fir / weighting.factor * np.exp(2j * np.pi * f * delay)
+    return response
+
+
+def _signal(name, x, minimum=1):
+    x = np.asarray(x, dtype=float)
+    if x.ndim != 1:
+        raise ValueError(f"{name} must be 1-D, got shape {x.shape}")
+    if x.size < minimum:
+        raise ValueError(f"{name} must have at least {minimum} sample(s), got {x.size}")
+    if not np.all(np.isfinite(x)):
+        raise ValueError(f"{name} must be finite")
+    return x
+
+
+def _positive(name, value):
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    value = float(value)
+    if not math.isfinite(value) or value <= 0:
+        raise ValueError(f"{name} must be finite and > 0, got {value!r}")
+    return value
+
+
+def weight(acceleration, fs, curve="Wk"):
+    """Frequency-weight an acceleration signal (ISO 2631-1, 6.4 and Annex A).
+
+    Parameters
+    ----------
+    acceleration : array_like, shape (T,)
+        Acceleration in m/s^2 sampled at `fs`.
+    fs : float
+        Sampling rate in Hz.
+    curve : {"Wk", "Wd", "Wf"}, optional
+
+    Returns
+    -------
+    ndarray, shape (T,)
+        Weighted acceleration a_w(t) in m/s^2, time-aligned with the input (the
+        interpolator's delay is removed; the IIR is causal).
+
+    Examples
+    --------
+    A 1 m/s^2 sine at 8 Hz comes out at |Wk(8 Hz)| = 1.036 (once the start-up has passed):
+
+    >>> fs = 1000.0
+    >>> t = np.arange(20000) / fs
+    >>> a_w = weight(np.sin(2 * np.pi * 8 * t), fs)
+    >>> round(float(np.sqrt(2) * rms(a_w[10000:])), 3)
+    1.036
+    """
+    x = _signal("acceleration", acceleration)
+    design = weighting_filter(fs, curve)
+    if design.factor == 1:
+        return scipy.signal.sosfilt(design.sos, x)
+    lead = (design.interpolator.size - 1) // 2
+    upsampled = scipy.signal.upfirdn(design.interpolator, x, up=design.factor)
+    upsampled = upsampled[lead : lead + x.size * design.factor]
+    return scipy.signal.sosfilt(design.sos, upsampled)[:: design.factor]
+
+
+def rms(x):
+    """Root mean square, the basic evaluation of ISO 2631-1 6.1 (Eq. 1).
+
+    Examples
+    --------
+    >>> rms([3.0, -3.0, 3.0, -3.0])
+    3.0
+    """
+    x = _signal("x", x)
+    return float(np.sqrt(np.mean(x**2)))
+
+
+def running_rms(x, fs, window=1.0):
+    """Running r.m.s. with linear integration over `window` seconds (ISO 2631-1 6.3.1, Eq. 2).
+
+    a_w(t0) = [(1/tau) integral from t0 - tau to t0 of a_w(t)^2 dt]^(1/2).
+
+    Parameters
+    ----------
+    x : array_like, shape (T,)
+        Weighted acceleration in m/s^2.
+    fs : float
+        Sampling rate in Hz.
+    window : float, optional
+        Integration time tau in s (1 s recommended).
+
+    Returns
+    -------
+    ndarray, shape (T - N + 1,)
+        The running r.m.s. at every t0 with a full window of N = round(tau fs) samples.
+
+    Examples
+    --------
+    >>> running_rms(np.r_[np.zeros(4), 2.0 * np.ones(4)], fs=4.0).round(3).tolist()
+    [0.0, 1.0, 1.414, 1.732, 2.0]
+    """
+    x = _signal("x", x)
+    fs = _positive("fs", fs)
+    window = _positive("window", window)
+    samples = int(round(window * fs))
+    if samples < 1 or samples > x.size:
+        raise ValueError(
+            f"window must span 1 to {x.size} samples ({x.size / fs:g} s), got {window} s"
+        )
+    energy = np.concatenate([[0.0], np.cumsum(x**2)])
+    return np.sqrt(np.maximum(energy[samples:] - energy[:-samples], 0.0) / samples)
+
+
+def mtvv(x, fs, window=1.0):
+    """Maximum transient vibration value: the largest running r.m.s. (ISO 2631-1 6.3.1, Eq. 3).
+
+    Examples
+    --------
+    >>> mtvv(np.r_[np.zeros(4), 2.0 * np.ones(4)], fs=4.0)
+    2.0
+    """
+    return float(running_rms(x, fs, window).max())
+
+
+def vdv(x, fs):
+    """Vibration dose value, (integral of a_w^4 dt)^(1/4), in m/s^1.75 (ISO 2631-1 6.3.2, Eq. 4).
+
+    Examples
+    --------
+    One second of a constant 1 m/s^2:
+
+    >>> vdv(np.ones(1000), fs=1000.0)
+    1.0
+    """
+    x = _signal("x", x)
+    fs = _positive("fs", fs)
+    return float((np.sum(x**4) / fs) ** 0.25)
+
+
+def crest_factor(x):
+    """Peak over r.m.s. of a weighted signal (ISO 2631-1 6.2.1); above 9 the r.m.s. method
+    alone may underestimate the effects and MTVV or VDV should be reported.
+
+    Examples
+    --------
+    >>> round(crest_factor(np.sin(np.linspace(0, 2 * np.pi, 100001))), 4)
+    1.4142
+    """
+    x = _signal("x", x)
+    return float(np.abs(x).max() / rms(x))
+
+
+def comfort_reaction(a_w):
+    """Likely reactions to an overall weighted acceleration (ISO 2631-1 Annex C.2.3).
+
+    The standard's bands overlap, so every band that contains `a_w` is returned.
+
+    Parameters
+    ----------
+    a_w : float
+        Overall frequency-weighted r.m.s. acceleration in m/s^2, >= 0.
+
+    Returns
+    -------
+    tuple of str
+        From least to most uncomfortable.
+
+    Examples
+    --------
+    >>> comfort_reaction(0.9)
+    ('fairly uncomfortable', 'uncomfortable')
+    >>> comfort_reaction(0.1)
+    ('not uncomfortable',)
+    """
+    if isinstance(a_w, bool) or not isinstance(a_w, (int, float, np.integer, np.floating)):
+        raise TypeError(f"a_w must be a real number, got {type(a_w).__name__}")
+    if not math.isfinite(a_w) or a_w < 0:
+        raise ValueError(f"a_w must be finite and >= 0 m/s^2, got {a_w!r}")
+    return tuple(name for name, low, high in COMFORT_BANDS if low <= a_w < high)
+
+
+def equivalent_rms(a_w, duration, reference_duration=8 * 3600.0, rule="B.1"):
+    """Carry a weighted r.m.s. to another exposure time by Annex B's time dependence.
+
+    Eq. B.1: a_w1 T1^(1/2) = a_w2 T2^(1/2); Eq. B.2: a_w1 T1^(1/4) = a_w2 T2^(1/4).
+
+    Parameters
+    ----------
+    a_w : float
+        Weighted r.m.s. in m/s^2 over an exposure of `duration` s.
+    duration, reference_duration : float
+        Exposure times T1 and T2 in s.
+    rule : {"B.1", "B.2"}, optional
+
+    Returns
+    -------
+    float
+        The r.m.s. over `reference_duration` with the same effect, m/s^2.
+
+    Examples
+    --------
+    Four hours at 1 m/s^2 are worth 0.71 m/s^2 over 8 hours by Eq. B.1:
+
+    >>> round(equivalent_rms(1.0, 4 * 3600), 3)
+    0.707
+    """
+    exponent = {"B.1": 0.5, "B.2": 0.25}.get(rule)
+    if exponent is None:
+        raise ValueError(f"rule must be 'B.1' or 'B.2', got {rule!r}")
+    duration = _positive("duration", duration)
+    reference_duration = _positive("reference_duration", reference_duration)
+    if not math.isfinite(a_w) or a_w < 0:
+        raise ValueError(f"a_w must be finite and >= 0 m/s^2, got {a_w!r}")
+    return float(a_w * (duration / reference_duration) ** exponent)
+
+
+def exposure_vdv(vdv_measured, measured_duration, exposure_duration):
+    """VDV of a whole exposure from a shorter stationary sample: VDV (T/t)^(1/4) (6.3.2).
+
+    Examples
+    --------
+    >>> round(exposure_vdv(2.0, 60.0, 16 * 60.0), 6)  # 16 times longer: twice the VDV
+    4.0
+    """
+    measured_duration = _positive("measured_duration", measured_duration)
+    exposure_duration = _positive("exposure_duration", exposure_duration)
+    return float(vdv_measured * (exposure_duration / measured_duration) ** 0.25)
+
+
+def health_guidance(a_w=None, duration=None, vdv_value=None):
+    """Where an exposure sits against the health guidance caution zone (Annex B.3.1, Fig. B.1).
+
+    Give `a_w` (weighted r.m.s. over the exposure, m/s^2) with `duration` (s), or the
+    exposure's `vdv_value` (m/s^1.75). The r.m.s. zone at 8 h is scaled to `duration`
+    by Eq. B.1; the VDV zone needs no scaling (a dose already contains time).
+
+    Returns
+    -------
+    str
+        "below the caution zone", "within the caution zone" or "above the caution zone".
+
+    Examples
+    --------
+    >>> health_guidance(a_w=0.6, duration=8 * 3600)
+    'within the caution zone'
+    >>> health_guidance(vdv_value=20.0)
+    'above the caution zone'
+    """
+    if (a_w is None) == (vdv_value is None):
+        raise ValueError("give either a_w (with duration) or vdv_value")
+    if vdv_value is not None:
+        value, (low, high) = float(vdv_value), HEALTH_ZONE_VDV
+    else:
+        duration = _positive("duration", duration)
+        scale = (8 * 3600.0 / duration) ** 0.5
+        value = float(a_w)
+        low, high = (bound * scale for bound in HEALTH_ZONE_RMS_8H)
+    if not math.isfinite(value) or value < 0:
+        raise ValueError(f"the exposure value must be finite and >= 0, got {value!r}")
+    if value < low:
+        return "below the caution zone"
+    return "within the caution zone" if value <= high else "above the caution zone"

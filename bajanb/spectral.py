@@ -1,0 +1,249 @@
+"""Frequency-domain response of the full car to an ISO 8608 road (stationary random vibration).
+
+For a linear time-invariant car the response PSD follows from the road PSD
+without any time simulation: S_u(f) = H(f) S_z(f) H(f)^H, with H the receptance
+from the four wheel inputs to the 8 DoF and S_z the 4x4 cross-spectral matrix of
+the wheel inputs. RMS values are square roots of band integrals of the diagonal.
+This is the stationary limit of what :func:`bajanb.simulate.simulate` computes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .comfort import weighting_response
+from .fullcar import BAJA, FullCarParameters, _links, matrices, tire_damping, tire_stiffness
+from .road import ISO_BAND, coherence, roughness_coefficient, temporal_psd
+
+WHEEL_DOF = slice(4, 8)
+
+
+def receptance(f, params=BAJA):
+    """Displacement response of the 8 DoF to unit wheel inputs, H(f).
+
+    (K - w^2 M + i w C) H = B(w), with B the tire coupling k_t + i w c_t on the wheel rows.
+
+    Parameters
+    ----------
+    f : array_like, shape (F,)
+        Frequency in Hz.
+    params : FullCarParameters, optional
+
+    Returns
+    -------
+    ndarray of complex, shape (F, 8, 4)
+        DoF (order of :func:`bajanb.fullcar.matrices`) per wheel input FR, FL, RL, RR;
+        m/m for translations, rad/m for pitch and roll.
+
+    Examples
+    --------
+    At 0 Hz all four wheels lifted 1 m lift the car 1 m without rotation:
+
+    >>> H = receptance([0.0])
+    >>> np.round(H[0].sum(axis=1).real, 9).tolist()
+    [1.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+    """
+    if not isinstance(params, FullCarParameters):
+        raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
+    f = np.atleast_1d(np.asarray(f, dtype=float))
+    if f.ndim != 1 or not np.all(np.isfinite(f)) or np.any(f < 0):
+        raise ValueError("f must be a 1-D array of finite frequencies >= 0 Hz")
+    M, C, K = matrices(params)
+    omega = 2 * np.pi * f[:, None, None]
+    dynamic = K - omega**2 * M + 1j * omega * C  # (F, 8, 8)
+    coupling = np.zeros((f.size, 8, 4), dtype=complex)
+    tires = tire_stiffness(params) + 1j * omega[:, 0, :] * tire_damping(params)  # (F, 4)
+    coupling[:, 4 + np.arange(4), np.arange(4)] = tires
+    return np.linalg.solve(dynamic, coupling)
+
+
+def wheel_input_spectrum(f, speed, road_class, wheelbase, cutoff=0.2, band=ISO_BAND):
+    """One-sided cross-spectral matrix of the wheel inputs FR, FL, RL, RR, in m^2/Hz.
+
+    S[i, j] = E[Z_i conj(Z_j)] per Hz. Each track has the PSD Gd(f) of Eq. 1 inside
+    the band and zero outside; the two tracks have the cross-spectrum sqrt(gamma) Gd
+    (corrected Eq. 5: magnitude-squared coherence gamma(f), Eq. 3); each rear wheel
+    is its front wheel delayed by T = wheelbase / speed, a factor exp(-i 2 pi f T).
+
+    Returns
+    -------
+    ndarray of complex, shape (F, 4, 4)
+
+    Examples
+    --------
+    >>> S = wheel_input_spectrum([1.0], 10.0, "C", 1.4)
+    >>> bool(np.allclose(S[0], S[0].conj().T))  # Hermitian
+    True
+    """
+    f = np.atleast_1d(np.asarray(f, dtype=float))
+    gd = np.zeros_like(f)
+    inside = (f >= band[0] * speed) & (f <= band[1] * speed) & (f > 0)
+    gd[inside] = temporal_psd(f[inside], speed, road_class)
+    root = np.sqrt(coherence(f, speed, cutoff))
+    delay = np.exp(-2j * np.pi * f * wheelbase / speed)
+    tracks = np.zeros((f.size, 2, 2), dtype=complex)  # right, left
+    tracks[:, 0, 0] = tracks[:, 1, 1] = gd
+    tracks[:, 0, 1] = tracks[:, 1, 0] = root * gd
+    D = np.zeros((f.size, 4, 2), dtype=complex)  # wheels from tracks
+    D[:, 0, 0] = D[:, 1, 1] = 1.0
+    D[:, 2, 1] = D[:, 3, 0] = delay
+    return D @ tracks @ np.conj(np.swapaxes(D, 1, 2))
+
+
+@dataclass(frozen=True)
+class SpectralResponse:
+    """RMS response of the car to a stationary road, from the frequency domain.
+
+    Attributes
+    ----------
+    f : ndarray, shape (F,)
+        Frequency grid in Hz over the road band.
+    displacement_psd, velocity_psd, acceleration_psd : ndarray, shape (F, 8)
+        One-sided PSDs of the 8 DoF (m^2/Hz and so on; rad for pitch and roll).
+    displacement_rms, velocity_rms, acceleration_rms : ndarray, shape (8,)
+        m, m/s, m/s^2 (rad, rad/s, rad/s^2 for pitch and roll).
+    weighted_acceleration_rms : ndarray, shape (8,) or None
+        Acceleration RMS after the ISO 2631-1 weighting `curve`, if one was given.
+    suspension_travel_rms : ndarray, shape (4,)
+        FR, FL, RL, RR in m.
+    tire_load_rms : ndarray, shape (4,)
+        Dynamic tire force RMS per wheel in N.
+    """
+
+    f: np.ndarray
+    displacement_psd: np.ndarray
+    velocity_psd: np.ndarray
+    acceleration_psd: np.ndarray
+    displacement_rms: np.ndarray
+    velocity_rms: np.ndarray
+    acceleration_rms: np.ndarray
+    weighted_acceleration_rms: np.ndarray | None
+    suspension_travel_rms: np.ndarray
+    tire_load_rms: np.ndarray
+
+
+def _grid(speed, band, points):
+    low, high = band[0] * speed, band[1] * speed
+    return np.geomspace(low, high, points)
+
+
+def _integrate(psd, f):
+    return np.sqrt(np.trapezoid(psd, f, axis=0))
+
+
+def spectral_response(
+    road_class, speed, params=BAJA, curve=None, points=2000, cutoff=0.2, band=ISO_BAND
+):
+    """PSDs and RMS values of the whole car on an ISO 8608 road at constant speed.
+
+    Parameters
+    ----------
+    road_class : str or float
+        Class "A".."H" or Gd(n0) in m^3.
+    speed : float
+        m/s.
+    params : FullCarParameters, optional
+    curve : {"Wk", "Wd", "Wf"} or None, optional
+        ISO 2631-1 weighting for ``weighted_acceleration_rms``.
+    points : int, optional
+        Log-spaced frequencies over the road band (for Table 2's car the RMS values
+        change by under 1e-5 relative from 1000 to 16000 points).
+    cutoff : float, optional
+        Coherence cut-off in cycles/m (Eq. 3).
+    band : (float, float), optional
+        Road band in cycles/m.
+
+    Returns
+    -------
+    SpectralResponse
+
+    Examples
+    --------
+    RMS scales with sqrt(Gd(n0)): one ISO class (4 times the PSD) doubles it.
+
+    >>> c, d = spectral_response("C", 10.0), spectral_response("D", 10.0)
+    >>> round(float(d.acceleration_rms[0] / c.acceleration_rms[0]), 9)
+    2.0
+    """
+    roughness_coefficient(road_class)
+    if not np.isfinite(speed) or speed <= 0:
+        raise ValueError(f"speed must be finite and > 0 m/s, got {speed!r}")
+    if curve is not None and curve not in ("Wk", "Wd", "Wf"):
+        raise ValueError(f"curve must be 'Wk', 'Wd', 'Wf' or None, got {curve!r}")
+    f = _grid(speed, band, points)
+    H = receptance(f, params)
+    S = wheel_input_spectrum(f, speed, road_class, params.wheelbase, cutoff, band)
+    response = H @ S @ np.conj(np.swapaxes(H, 1, 2))  # (F, 8, 8)
+    displacement = np.real(np.diagonal(response, axis1=1, axis2=2))
+    omega2 = (2 * np.pi * f[:, None]) ** 2
+    velocity, acceleration = displacement * omega2, displacement * omega2**2
+    weighted = None
+    if curve is not None:
+        weighted = _integrate(acceleration * np.abs(weighting_response(f, curve))[:, None] ** 2, f)
+    rows = _links(params)[0][1:]  # suspension stretch rows, (4, 8)
+    travel = rows @ H  # (F, 4, 4)
+    travel_psd = np.real(np.einsum("fij,fjk,fik->fi", travel, S, np.conj(travel)))
+    tires = tire_stiffness(params) + 1j * 2 * np.pi * f[:, None] * tire_damping(params)
+    tire_transfer = tires[:, :, None] * (np.eye(4) - H[:, WHEEL_DOF, :])  # F_tire per input
+    tire_psd = np.real(np.einsum("fij,fjk,fik->fi", tire_transfer, S, np.conj(tire_transfer)))
+    return SpectralResponse(
+        f,
+        displacement,
+        velocity,
+        acceleration,
+        _integrate(displacement, f),
+        _integrate(velocity, f),
+        _integrate(acceleration, f),
+        weighted,
+        _integrate(travel_psd, f),
+        _integrate(tire_psd, f),
+    )
+
+
+def acceleration_rms(road_class, speed, params=BAJA, curve=None):
+    """RMS acceleration of the 8 DoF straight from the road PSD, m/s^2 (rad/s^2).
+
+    Weighted by the ISO 2631-1 `curve` ("Wk", "Wd", "Wf") when given. See
+    :func:`spectral_response` for the method and the other results.
+
+    Examples
+    --------
+    >>> a = acceleration_rms("H", 10.0)
+    >>> a.shape, bool(a[5] > 3 * a[0])  # the front-left wheel shakes more than the seat
+    ((8,), True)
+    """
+    result = spectral_response(road_class, speed, params, curve)
+    return result.acceleration_rms if curve is None else result.weighted_acceleration_rms
+
+
+def comfort_map(road_classes, speeds, params=BAJA, curve="Wk", dof=0):
+    """Weighted RMS acceleration of one DoF over road classes and speeds, m/s^2.
+
+    One frequency-domain solve per speed; classes follow by the sqrt(Gd(n0)) scaling
+    of a linear model.
+
+    Returns
+    -------
+    ndarray, shape (len(road_classes), len(speeds))
+
+    Examples
+    --------
+    >>> m = comfort_map("ABC", [5.0, 10.0])
+    >>> m.shape, bool(np.allclose(m[1] / m[0], 2))
+    ((3, 2), True)
+    """
+    reference = "A"
+    per_speed = np.array(
+        [
+            spectral_response(reference, float(v), params, curve).weighted_acceleration_rms[dof]
+            if curve
+            else spectral_response(reference, float(v), params).acceleration_rms[dof]
+            for v in speeds
+        ]
+    )
+    scale = np.sqrt(
+        [roughness_coefficient(c) / roughness_coefficient(reference) for c in road_classes]
+    )
+    return scale[:, None] * per_speed[None, :]
