@@ -7,12 +7,12 @@ it); :func:`show_seat_response` draws it and prints the readout, and is what
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.signal
 
+from .design import scale_suspension
 from .fullcar import BAJA, FullCarParameters
 from .simulate import simulate
 
@@ -52,7 +52,7 @@ class SeatResponse:
 
 
 def scaled_suspension(params=BAJA, stiffness_scale=1.0, damping_scale=1.0):
-    """Table 2's car with front and rear suspension stiffness and damping scaled.
+    """Table 2's car with front and rear suspension stiffness and damping scaled alike.
 
     Parameters
     ----------
@@ -72,13 +72,7 @@ def scaled_suspension(params=BAJA, stiffness_scale=1.0, damping_scale=1.0):
     for name, value in (("stiffness_scale", stiffness_scale), ("damping_scale", damping_scale)):
         if not np.isfinite(value) or value <= 0:
             raise ValueError(f"{name} must be finite and > 0, got {value!r}")
-    return dataclasses.replace(
-        params,
-        front_suspension_stiffness=params.front_suspension_stiffness * stiffness_scale,
-        rear_suspension_stiffness=params.rear_suspension_stiffness * stiffness_scale,
-        front_suspension_damping=params.front_suspension_damping * damping_scale,
-        rear_suspension_damping=params.rear_suspension_damping * damping_scale,
-    )
+    return scale_suspension(params, stiffness_scale, stiffness_scale, damping_scale, damping_scale)
 
 
 def seat_response(

@@ -106,6 +106,33 @@ def bench_slider(quick):
     return [("explorer update (20 s at 1 kHz, compute only)", update, "target < 150 ms")]
 
 
+def bench_spectral(quick):
+    from bajanb.comfort import rms, weight
+    from bajanb.spectral import comfort_map, spectral_response
+
+    duration = 60.0 if quick else 600.0  # 600 s: the time domain lands within ~1 % (test_spectral)
+
+    def time_domain():
+        run = bajanb.simulate("H", 10.0, duration, 1e-3, seed=0)
+        return rms(weight(run.a[:, 0], 1000.0, "Wk")[run.t > 5])
+
+    def frequency_domain():
+        return spectral_response("H", 10.0, curve="Wk").weighted_acceleration_rms[0]
+
+    repeats = 1 if quick else 3
+    slow = median_time(time_domain, repeats)
+    fast = median_time(frequency_domain, 5)
+    diff = abs(frequency_domain() / time_domain() - 1)
+    speeds = np.linspace(2.0, 25.0, 12)
+    whole_map = median_time(lambda: comfort_map("ABCDEFGH", speeds), 3)
+    return [
+        (f"seat a_w by simulate + weight, {duration:g} s", slow, ""),
+        ("seat a_w by spectral_response", fast, f"differ by {100 * diff:.1f} %"),
+        ("ratio time domain / frequency domain", slow / fast, ""),
+        ("comfort map, 8 classes x 12 speeds", whole_map, "target well under 1 s"),
+    ]
+
+
 def bench_notebooks(quick):
     if quick:
         return []
@@ -181,7 +208,15 @@ def main(argv=None):
     parser.add_argument("--output", type=Path, default=None, help="markdown file to write")
     args = parser.parse_args(argv)
     rows = []
-    for bench in (bench_newmark, bench_road, bench_sum_of_cosines, bench_slider, bench_notebooks):
+    benches = (
+        bench_newmark,
+        bench_road,
+        bench_sum_of_cosines,
+        bench_slider,
+        bench_spectral,
+        bench_notebooks,
+    )
+    for bench in benches:
         rows += bench(args.quick)
     lines = [
         f"Measured {time.strftime('%Y-%m-%d')} on {machine()}"
