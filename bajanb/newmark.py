@@ -232,7 +232,7 @@ def newmark(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5, method="fast
     if np.linalg.cond(W) > 1e5:  # (nearly) defective step matrix, e.g. critical damping
         return newmark_textbook(M, C, K, F, dt, u0, v0, beta, gamma)
     W_inv = np.linalg.inv(W)
-    loaded = np.flatnonzero(np.any(F != 0, axis=0))  # DoF that carry a load (the wheels)
+    loaded = np.flatnonzero(np.count_nonzero(F, axis=0))  # DoF that carry a load (wheels)
     # A is real: its eigenvalues are real (overdamped modes, run as real filters) or come in
     # exact conjugate pairs (run one of each pair as a complex filter, counted twice)
     groups = []
@@ -250,14 +250,17 @@ def newmark(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5, method="fast
         )
     steps = F.shape[0]
     M_inv_T = np.linalg.inv(M).T
-    u, v, a = np.empty((steps, n)), np.empty((steps, n)), np.empty((steps, n))
-    u[0], v[0] = u0, v0
-    a[0] = (F[0] - v0 @ C - u0 @ K) @ M_inv_T  # equilibrium at t = 0
+    to_acceleration = -np.vstack([K, C]) @ M_inv_T  # a = F M^-T - [u v] [K; C] M^-T
+    state = np.empty((steps, 2 * n))  # rows (u, v); u and v are views into it
+    acceleration = np.empty((steps, n))
+    state[0] = np.concatenate([u0, v0])
+    acceleration[0] = F[0] @ M_inv_T + state[0] @ to_acceleration  # equilibrium at t = 0
     # run in blocks that stay in cache; each mode is y[j+1] = lambda y[j] + h[j+1]
     for first in range(1, steps, block):
         last = min(first + block, steps)
         loads = np.ascontiguousarray(F[first - 1 : last, loaded].T)  # F[first-1 .. last-1]
-        state = np.zeros((last - first, 2 * n))  # rows (u, v) at t_first .. t_last-1
+        rows = state[first:last]
+        rows[:] = 0.0
         for number, (lam, back, now, next_, y0) in enumerate(groups):
             drive = now @ loads[:, :-1] + next_ @ loads[:, 1:]  # (modes, b)
             y = np.empty_like(drive)
@@ -265,10 +268,12 @@ def newmark(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5, method="fast
                 y[i], _ = scipy.signal.lfilter([1.0], [1.0, -root], drive[i], zi=[root * y0[i]])
             groups[number] = (lam, back, now, next_, y[:, -1])
             if np.iscomplexobj(y):  # Re(back @ y) as one real product
-                state += np.vstack([y.real, y.imag]).T @ np.vstack([back.real.T, -back.imag.T])
+                rows += np.vstack([y.real, y.imag]).T @ np.vstack([back.real.T, -back.imag.T])
             else:
-                state += y.T @ back.T
-        u[first:last], v[first:last] = state[:, :n], state[:, n:]
+                rows += y.T @ back.T
         # equilibrium at every step gives the acceleration; C and K are symmetric
-        a[first:last] = (F[first:last] - state[:, n:] @ C - state[:, :n] @ K) @ M_inv_T
+        block_acceleration = acceleration[first:last]
+        np.matmul(rows, to_acceleration, out=block_acceleration)
+        block_acceleration += F[first:last] @ M_inv_T
+    u, v, a = state[:, :n], state[:, n:], acceleration
     return u, v, a

@@ -12,13 +12,18 @@ from .fullcar import (
     DOF_NAMES,
     WHEEL_NAMES,
     FullCarParameters,
+    _links,
     matrices,
     road_forces,
+    static_wheel_loads,
     suspension_travel,
+    tire_damping,
     tire_forces,
+    tire_stiffness,
 )
 from .newmark import newmark
 from .road import road_profile, wheel_inputs
+from .wheelhop import BumpStops, newmark_contact
 
 
 class DofResponse(NamedTuple):
@@ -68,6 +73,10 @@ class SimulationResult:
         Displacement, velocity, acceleration of the 8 DoF (order in ``dof_names``).
     z, z_rate : ndarray, shape (T, 4)
         Road inputs FR, FL, RL, RR under the tires in m and m/s.
+    tire_force : ndarray, shape (T, 4)
+        Total vertical tire force FR, FL, RL, RR in N, static load included. The
+        linear model's goes below zero where a tire would have to pull its wheel
+        down; the unilateral model's never does.
     params : FullCarParameters
     road_class : str or float
     speed : float
@@ -86,16 +95,10 @@ class SimulationResult:
     road_class: object
     speed: float
     dt: float
+    tire_force: np.ndarray
+    tire_contact: str = "linear"
     dof_names: tuple = DOF_NAMES
     wheel_names: tuple = WHEEL_NAMES
-
-    @property
-    def tire_force(self):
-        """Total tire forces FR, FL, RL, RR in N, static load included, shape (T, 4).
-
-        Below zero where a linear tire would have to pull its wheel down.
-        """
-        return tire_forces(self.params, self.u, self.v, self.z, self.z_rate)
 
     @property
     def suspension_travel(self):
@@ -109,7 +112,15 @@ class SimulationResult:
 
 
 def simulate(
-    road_class="H", speed=10.0, duration=20.0, dt=1e-3, params=BAJA, seed=0, method="fast"
+    road_class="H",
+    speed=10.0,
+    duration=20.0,
+    dt=1e-3,
+    params=BAJA,
+    seed=0,
+    method="fast",
+    tire_contact="linear",
+    bump_stops=None,
 ):
     """Response of the full car to an ISO 8608 road at constant speed.
 
@@ -132,7 +143,13 @@ def simulate(
     seed : int, optional
         Road seed.
     method : {"fast", "textbook"}, optional
-        Newmark implementation, see :func:`bajanb.newmark.newmark`.
+        Newmark implementation of the linear model, see :func:`bajanb.newmark.newmark`.
+    tire_contact : {"linear", "unilateral"}, optional
+        "linear" is the paper's model (tires may pull). "unilateral" lets a wheel
+        leave the ground: nonlinear Newmark with Newton-Raphson,
+        :func:`bajanb.wheelhop.newmark_contact`.
+    bump_stops : BumpStops or None, optional
+        Bump stops on the four suspensions (unilateral model only).
 
     Returns
     -------
@@ -146,10 +163,49 @@ def simulate(
     """
     if not isinstance(params, FullCarParameters):
         raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
+    if tire_contact not in ("linear", "unilateral"):
+        raise ValueError(f"tire_contact must be 'linear' or 'unilateral', got {tire_contact!r}")
+    if bump_stops is not None and not isinstance(bump_stops, BumpStops):
+        raise TypeError(f"bump_stops must be a BumpStops or None, got {type(bump_stops).__name__}")
+    if bump_stops is not None and tire_contact == "linear":
+        raise ValueError("bump_stops need tire_contact='unilateral' (the linear model has none)")
     profile = road_profile(road_class, speed, duration, dt, seed=seed)
     z, z_rate = wheel_inputs(profile, params.wheelbase)
     M, C, K = matrices(params)
-    u, v, a = newmark(M, C, K, road_forces(params, z, z_rate), profile.dt, method=method)
+    if tire_contact == "linear":
+        u, v, a = newmark(M, C, K, road_forces(params, z, z_rate), profile.dt, method=method)
+        force = tire_forces(params, u, v, z, z_rate)
+    else:
+        kt, ct = tire_stiffness(params), tire_damping(params)
+        wheels = np.arange(4, 8)
+        structure_K, structure_C = K.copy(), C.copy()
+        structure_K[wheels, wheels] -= kt
+        structure_C[wheels, wheels] -= ct
+        u, v, a, force = newmark_contact(
+            M,
+            structure_C,
+            structure_K,
+            profile.dt,
+            wheels,
+            kt,
+            ct,
+            static_wheel_loads(params),
+            z,
+            z_rate,
+            stop_rows=_links(params)[0][1:],
+            stops=bump_stops,
+        )
     return SimulationResult(
-        profile.t, u, v, a, z, z_rate, params, road_class, profile.speed, profile.dt
+        profile.t,
+        u,
+        v,
+        a,
+        z,
+        z_rate,
+        params,
+        road_class,
+        profile.speed,
+        profile.dt,
+        force,
+        tire_contact,
     )
