@@ -133,6 +133,21 @@ def bench_spectral(quick):
     ]
 
 
+def bench_wheelhop(quick):
+    duration = 2.0 if quick else 20.0
+    M, C, K, F = baja_forces(round(duration / 1e-3))
+    linear = median_time(lambda: bajanb.newmark(M, C, K, F, 1e-3), 5)
+    nonlinear = median_time(
+        lambda: bajanb.simulate("H", 10.0, duration, 1e-3, tire_contact="unilateral"),
+        1 if quick else 3,
+    )
+    return [
+        (f"linear fast path, class H, {duration:g} s", linear, ""),
+        ("unilateral tires (Newton-Raphson), same case", nonlinear, "includes road generation"),
+        ("ratio unilateral / linear fast path", nonlinear / linear, "target <= 20"),
+    ]
+
+
 def bench_notebooks(quick):
     if quick:
         return []
