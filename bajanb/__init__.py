@@ -4,7 +4,9 @@ subjected to excitation by irregular road profile".
 Modules, one physical concept each: :mod:`bajanb.road` (ISO 8608 road, Eqs. 1-6),
 :mod:`bajanb.fullcar` (8-DoF model, Table 2), :mod:`bajanb.modal` (Tables 4, 5),
 :mod:`bajanb.newmark` (Newmark integration), :mod:`bajanb.simulate` (all of it in one call),
-:mod:`bajanb.comfort` (ISO 2631-1) and :mod:`bajanb.spectral` (frequency-domain response).
+:mod:`bajanb.comfort` (ISO 2631-1), :mod:`bajanb.spectral` (frequency-domain response),
+:mod:`bajanb.design` (suspension sweeps), :mod:`bajanb.wheelhop` (unilateral tires),
+:mod:`bajanb.course` and :mod:`bajanb.endurance` (lap courses, streamed long runs).
 """
 
 from .comfort import (
@@ -18,6 +20,8 @@ from .comfort import (
     weight,
     weighting_response,
 )
+from .course import BAJA_ENDURANCE_LAP, Course, Section
+from .endurance import RideStatistics, ride_statistics
 from .fullcar import (
     BAJA,
     DOF_NAMES,
@@ -51,6 +55,11 @@ __version__ = "0.1.0"
 
 __all__ = [
     "BAJA",
+    "BAJA_ENDURANCE_LAP",
+    "Course",
+    "RideStatistics",
+    "Section",
+    "ride_statistics",
     "acceleration_rms",
     "comfort_map",
     "comfort_reaction",

@@ -253,6 +253,74 @@ def weight(acceleration, fs, curve="Wk"):
     return scipy.signal.sosfilt(design.sos, upsampled)[:: design.factor]
 
 
+@dataclass(frozen=True)
+class WeightingState:
+    """What :func:`weight_chunk` carries from one chunk to the next.
+
+    Attributes
+    ----------
+    history : ndarray, shape (2 D,)
+        The last input samples, for the interpolator's window.
+    zi : ndarray, shape (S, 2)
+        The IIR sections' state (``scipy.signal.sosfilt``).
+    """
+
+    history: np.ndarray
+    zi: np.ndarray
+
+
+def weighting_state(design):
+    """The rest state of a :class:`DigitalWeighting` for :func:`weight_chunk`."""
+    taps = design.interpolator.size
+    history = np.zeros((taps - 1) // design.factor if taps else 0)
+    return WeightingState(history, np.zeros((design.sos.shape[0], 2)))
+
+
+def weight_chunk(x, design, state):
+    """Causal, chunked frequency weighting: the streaming form of :func:`weight`.
+
+    The same filter as :func:`weight`, run causally: the output lags the input by
+    the interpolator's half-length D = 8 samples. Feeding a signal in chunks gives
+    exactly the same output as feeding it whole.
+
+    Parameters
+    ----------
+    x : ndarray, shape (T,)
+        Next samples, m/s^2.
+    design : DigitalWeighting
+        From :func:`weighting_filter`.
+    state : WeightingState
+        From :func:`weighting_state` or the previous call.
+
+    Returns
+    -------
+    y : ndarray, shape (T,)
+        Weighted samples (lagging by D samples), m/s^2.
+    state : WeightingState
+
+    Examples
+    --------
+    >>> design = weighting_filter(1000.0)
+    >>> x = np.random.default_rng(1).standard_normal(5000)
+    >>> whole, _ = weight_chunk(x, design, weighting_state(design))
+    >>> first, s = weight_chunk(x[:1234], design, weighting_state(design))
+    >>> second, _ = weight_chunk(x[1234:], design, s)
+    >>> bool(np.array_equal(whole, np.concatenate([first, second])))
+    True
+    """
+    x = _signal("x", x)
+    if design.factor == 1:
+        y, zi = scipy.signal.sosfilt(design.sos, x, zi=state.zi)
+        return y, WeightingState(state.history, zi)
+    extended = np.concatenate([state.history, x])
+    taps = design.interpolator.size
+    upsampled = scipy.signal.upfirdn(design.interpolator, extended, up=design.factor)
+    upsampled = upsampled[taps - 1 : extended.size * design.factor]  # full windows only
+    high, zi = scipy.signal.sosfilt(design.sos, upsampled, zi=state.zi)
+    history = extended[extended.size - state.history.size :]
+    return high[:: design.factor], WeightingState(history, zi)
+
+
 def rms(x):
     """Root mean square, the basic evaluation of ISO 2631-1 6.1 (Eq. 1).
 

@@ -136,15 +136,46 @@ def bench_spectral(quick):
 def bench_wheelhop(quick):
     duration = 2.0 if quick else 20.0
     M, C, K, F = baja_forces(round(duration / 1e-3))
-    linear = median_time(lambda: bajanb.newmark(M, C, K, F, 1e-3), 5)
+    repeats = 1 if quick else 3
+    linear_solver = median_time(lambda: bajanb.newmark(M, C, K, F, 1e-3), 5)
+    linear = median_time(lambda: bajanb.simulate("H", 10.0, duration, 1e-3), 5)
     nonlinear = median_time(
-        lambda: bajanb.simulate("H", 10.0, duration, 1e-3, tire_contact="unilateral"),
-        1 if quick else 3,
+        lambda: bajanb.simulate("H", 10.0, duration, 1e-3, tire_contact="unilateral"), repeats
     )
     return [
-        (f"linear fast path, class H, {duration:g} s", linear, ""),
-        ("unilateral tires (Newton-Raphson), same case", nonlinear, "includes road generation"),
-        ("ratio unilateral / linear fast path", nonlinear / linear, "target <= 20"),
+        (f"linear Newmark fast path alone, class H, {duration:g} s", linear_solver, ""),
+        ("simulate, linear tires (road + fast path + tire forces)", linear, ""),
+        ("simulate, unilateral tires (Newton-Raphson)", nonlinear, ""),
+        (
+            "ratio unilateral simulate / linear fast path alone",
+            nonlinear / linear_solver,
+            "target <= 20",
+        ),
+        ("ratio unilateral simulate / linear simulate", nonlinear / linear, ""),
+    ]
+
+
+def bench_endurance(quick):
+    duration = 600.0 if quick else 4 * 3600.0
+    code = (
+        "import resource, time\n"
+        "from bajanb.course import BAJA_ENDURANCE_LAP\n"
+        "from bajanb.endurance import ride_statistics\n"
+        "start = time.perf_counter()\n"
+        f"ride_statistics(BAJA_ENDURANCE_LAP, duration={duration}, dt=1e-3, chunk=60.0)\n"
+        "print(time.perf_counter() - start, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True, text=True
+    ).stdout.split()
+    seconds, peak_kib = float(out[0]), float(out[1])
+    return [
+        (
+            f"ride_statistics, example lap, {duration / 60:g} min at 1 kHz",
+            seconds,
+            "target < 60 s (240 min)",
+        ),
+        ("peak resident memory of that run (MiB)", peak_kib / 1024, "target < 1536 MiB"),
     ]
 
 
@@ -229,6 +260,8 @@ def main(argv=None):
         bench_sum_of_cosines,
         bench_slider,
         bench_spectral,
+        bench_wheelhop,
+        bench_endurance,
         bench_notebooks,
     )
     for bench in benches:
@@ -243,6 +276,8 @@ def main(argv=None):
     for name, value, note in rows:
         if name.startswith("ratio"):
             shown = f"{value:.1f}x"
+        elif name.startswith("peak"):
+            shown = f"{value:.0f} MiB"
         elif value >= 10:
             shown = f"{value:.1f} s"
         else:

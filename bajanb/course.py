@@ -1,0 +1,275 @@
+"""Lap courses: sections of different ISO 8608 roughness driven at different speeds.
+
+The road is built in space, not time: one lap of right and left tracks is
+synthesised on its own length (so laps join without a step), each track with a
+unit roughness spectrum (Eq. 4 and the corrected Eq. 5 in cycles/m), then scaled
+by sqrt(Gd(n0)) of the section it lies in. The scale ramps linearly over
+`transition` metres at each boundary, so the height stays continuous. The car
+sits at x(t), piecewise linear in time at each section's speed; the front
+wheels read the road at x(t), the rear wheels at x(t) - wheelbase, so the rear
+meets what the front met, wheelbase/speed later.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .road import ISO_BAND, REFERENCE_SPATIAL_FREQUENCY, roughness_coefficient
+
+
+@dataclass(frozen=True)
+class Section:
+    """One stretch of a lap.
+
+    Attributes
+    ----------
+    name : str
+    road_class : str or float
+        ISO 8608 class "A".."H" or Gd(n0) in m^3.
+    length : float
+        m, > 0.
+    speed : float
+        m/s, > 0.
+    """
+
+    name: str
+    road_class: object
+    length: float
+    speed: float
+
+    def __post_init__(self):
+        roughness_coefficient(self.road_class)
+        for field in ("length", "speed"):
+            value = getattr(self, field)
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise TypeError(f"section {self.name!r}: {field} must be a number")
+            if not math.isfinite(value) or value <= 0:
+                raise ValueError(
+                    f"section {self.name!r}: {field} must be finite and > 0, got {value!r}"
+                )
+
+
+@dataclass(frozen=True)
+class Course:
+    """A lap made of sections, driven again and again.
+
+    Attributes
+    ----------
+    sections : tuple of Section
+    transition : float
+        Length in m over which the roughness ramps between sections.
+    """
+
+    sections: tuple
+    transition: float = 2.0
+
+    def __post_init__(self):
+        if not isinstance(self.sections, (tuple, list)) or len(self.sections) == 0:
+            raise ValueError("sections must be a non-empty sequence of Section")
+        for section in self.sections:
+            if not isinstance(section, Section):
+                raise TypeError(f"sections must hold Section objects, got {type(section).__name__}")
+        object.__setattr__(self, "sections", tuple(self.sections))
+        shortest = min(s.length for s in self.sections)
+        if not (math.isfinite(self.transition) and 0 <= self.transition <= shortest):
+            raise ValueError(
+                f"transition must be between 0 and the shortest section ({shortest} m)"
+            )
+
+    @property
+    def lap_length(self):
+        """m."""
+        return sum(s.length for s in self.sections)
+
+    @property
+    def lap_time(self):
+        """s."""
+        return sum(s.length / s.speed for s in self.sections)
+
+    @property
+    def top_speed(self):
+        """m/s."""
+        return max(s.speed for s in self.sections)
+
+
+BAJA_ENDURANCE_LAP = Course(
+    (
+        Section("start straight", "C", 150.0, 40 / 3.6),
+        Section("woods trail", "D", 300.0, 30 / 3.6),
+        Section("rock garden", "F", 80.0, 10 / 3.6),
+        Section("whoops", "G", 60.0, 15 / 3.6),
+        Section("gravel sweepers", "D", 250.0, 45 / 3.6),
+        Section("mud and logs", "E", 100.0, 15 / 3.6),
+        Section("back straight", "C", 200.0, 50 / 3.6),
+    )
+)
+"""An illustrative 1.14 km Baja SAE endurance lap (not a measured track). Its features are
+the usual ones of Baja endurance courses (straights, wooded trail, rock garden, whoops,
+mud and logs); each surface gets the ISO 8608 class usually read for it (graded dirt and
+gravel C to D, rough trail E, rocks F, whoops G); speeds are typical of a Baja car there."""
+
+
+@dataclass(frozen=True)
+class CourseRoad:
+    """One lap of road in space, ready to be read at any position.
+
+    Attributes
+    ----------
+    course : Course
+    dx : float
+        Grid step in m.
+    height : ndarray, shape (2, X)
+        Right and left track heights on the grid, m.
+    slope : ndarray, shape (2, X)
+        Their derivatives along the road, m/m.
+    """
+
+    course: Course
+    dx: float
+    height: np.ndarray
+    slope: np.ndarray
+
+
+def _amplitude(course, x):
+    """sqrt(Gd(n0)) along the lap with linear ramps centred on each boundary, and its slope."""
+    ends = np.cumsum([s.length for s in course.sections])
+    levels = np.sqrt([roughness_coefficient(s.road_class) for s in course.sections])
+    amplitude = levels[np.searchsorted(ends, x, side="right").clip(0, levels.size - 1)]
+    slope = np.zeros_like(x)
+    half = course.transition / 2
+    if half > 0:
+        for i in range(levels.size):  # boundary between section i and the next (wrapping)
+            boundary, after = ends[i] % course.lap_length, levels[(i + 1) % levels.size]
+            distance = (x - boundary + course.lap_length / 2) % course.lap_length
+            distance -= course.lap_length / 2
+            ramp = np.abs(distance) < half
+            fraction = (distance[ramp] + half) / course.transition
+            amplitude[ramp] = levels[i] + (after - levels[i]) * fraction
+            slope[ramp] = (after - levels[i]) / course.transition
+    return amplitude, slope
+
+
+def course_road(course, seed=0, dx=0.01, cutoff=0.2, band=ISO_BAND):
+    """Synthesise one lap of right and left tracks (Eqs. 4 and corrected 5, in space).
+
+    Parameters
+    ----------
+    course : Course
+    seed : int, optional
+    dx : float, optional
+        Grid step in m; the lap length is rounded to a whole number of steps.
+    cutoff : float, optional
+        Coherence cut-off v_l in cycles/m (Eq. 3).
+    band : (float, float), optional
+        Spatial band in cycles/m.
+
+    Returns
+    -------
+    CourseRoad
+
+    Examples
+    --------
+    Heights are continuous across a section boundary:
+
+    >>> road = course_road(BAJA_ENDURANCE_LAP)
+    >>> bool(np.abs(np.diff(road.height, axis=1)).max() < 0.02)
+    True
+    """
+    if not isinstance(course, Course):
+        raise TypeError(f"course must be a Course, got {type(course).__name__}")
+    if not (math.isfinite(dx) and 0 < dx < 1 / (4 * band[1])):
+        raise ValueError(f"dx must be in (0, {1 / (4 * band[1]):.4g}) m")
+    points = round(course.lap_length / dx)
+    dx = course.lap_length / points
+    k = np.arange(
+        math.ceil(band[0] * course.lap_length), math.floor(band[1] * course.lap_length) + 1
+    )
+    k = k[k >= 1]
+    n = k / course.lap_length
+    dn = 1 / course.lap_length
+    rng = np.random.default_rng(seed)
+    psi, phi = rng.uniform(0, 2 * np.pi, (2, k.size))
+    unit = REFERENCE_SPATIAL_FREQUENCY**2 / n**2  # Gd(n) / Gd(n0), w = 2
+    gamma = cutoff**2 / (cutoff**2 + n**2)
+    amplitude = np.sqrt(2 * unit * dn)
+    right = amplitude * np.exp(1j * psi)
+    left = amplitude * (np.sqrt(gamma) * np.exp(1j * psi) + np.sqrt(1 - gamma) * np.exp(1j * phi))
+    height, slope = np.empty((2, points)), np.empty((2, points))
+    for track, coefficients in enumerate((right, left)):
+        spectrum = np.zeros(points // 2 + 1, dtype=complex)
+        spectrum[k] = coefficients * points / 2
+        height[track] = np.fft.irfft(spectrum, n=points)
+        spectrum[k] *= 2j * np.pi * n
+        slope[track] = np.fft.irfft(spectrum, n=points)
+    x = np.arange(points) * dx
+    scale, scale_slope = _amplitude(course, x)
+    return CourseRoad(course, dx, height * scale, slope * scale + height * scale_slope)
+
+
+def position(course, t):
+    """Distance travelled x(t) in m (not wrapped) and speed in m/s at times t (s)."""
+    t = np.asarray(t, dtype=float)
+    durations = np.array([s.length / s.speed for s in course.sections])
+    starts = np.concatenate([[0.0], np.cumsum(durations)[:-1]])
+    offsets = np.concatenate([[0.0], np.cumsum([s.length for s in course.sections])[:-1]])
+    speeds = np.array([s.speed for s in course.sections])
+    laps, within = np.divmod(t, course.lap_time)
+    index = np.searchsorted(starts, within, side="right") - 1
+    x = laps * course.lap_length + offsets[index] + speeds[index] * (within - starts[index])
+    return x, speeds[index]
+
+
+def _hermite(road, x):
+    """Cubic Hermite interpolation of both tracks at positions x (m, wrapped to the lap)."""
+    points = road.height.shape[1]
+    s = (np.asarray(x) % road.course.lap_length) / road.dx
+    i = np.floor(s).astype(int) % points
+    j = (i + 1) % points
+    s -= np.floor(s)
+    h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
+    h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
+    p0, p1 = road.height[:, i], road.height[:, j]
+    m0, m1 = road.slope[:, i] * road.dx, road.slope[:, j] * road.dx
+    height = h00 * p0 + h10 * m0 + h01 * p1 + h11 * m1
+    d00, d10 = 6 * s**2 - 6 * s, 3 * s**2 - 4 * s + 1
+    d01, d11 = -6 * s**2 + 6 * s, 3 * s**2 - 2 * s
+    slope = (d00 * p0 + d10 * m0 + d01 * p1 + d11 * m1) / road.dx
+    return height, slope
+
+
+def course_wheel_inputs(road, t, wheelbase):
+    """Road heights and rates under the four wheels at times t.
+
+    Parameters
+    ----------
+    road : CourseRoad
+    t : ndarray, shape (T,)
+        s.
+    wheelbase : float
+        m.
+
+    Returns
+    -------
+    z, z_rate : ndarray, shape (T, 4)
+        FR, FL, RL, RR in m and m/s.
+    x : ndarray, shape (T,)
+        Distance travelled by the front axle, m.
+    """
+    x, speed = position(road.course, t)
+    front, front_slope = _hermite(road, x)
+    rear, rear_slope = _hermite(road, x - wheelbase)  # the car is rigid: one speed
+    z = np.column_stack([front[0], front[1], rear[1], rear[0]])
+    z_rate = np.column_stack([front_slope[0], front_slope[1], rear_slope[1], rear_slope[0]])
+    z_rate *= speed[:, None]
+    return z, z_rate, x
+
+
+def section_at(course, x):
+    """Index of the section at distance x (m, any lap)."""
+    ends = np.cumsum([s.length for s in course.sections])
+    return np.searchsorted(ends, np.asarray(x) % course.lap_length, side="right").clip(
+        0, len(course.sections) - 1
+    )

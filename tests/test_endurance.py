@@ -1,0 +1,142 @@
+"""Courses, streamed long runs and the streaming weighting filter."""
+
+import tracemalloc
+
+import numpy as np
+import pytest
+
+from bajanb import BAJA
+from bajanb.comfort import weight, weight_chunk, weighting_filter, weighting_state
+from bajanb.course import (
+    BAJA_ENDURANCE_LAP,
+    Course,
+    Section,
+    course_road,
+    course_wheel_inputs,
+    position,
+)
+from bajanb.endurance import ride_statistics
+
+SHORT = Course((Section("smooth", "B", 60.0, 12.0), Section("rough", "F", 40.0, 6.0)))
+
+
+def test_lap_geometry():
+    lap = BAJA_ENDURANCE_LAP
+    assert lap.lap_length == pytest.approx(1140.0)
+    assert lap.lap_time == pytest.approx(sum(s.length / s.speed for s in lap.sections))
+    x, speed = position(SHORT, np.array([0.0, 4.9, 5.0, 11.0, SHORT.lap_time + 1.0]))
+    assert np.allclose(x, [0.0, 58.8, 60.0, 96.0, 112.0])
+    assert np.allclose(speed, [12, 12, 6, 6, 12])
+
+
+def test_heights_are_continuous_across_sections_and_laps():
+    road = course_road(SHORT, seed=2)
+    step = np.abs(np.diff(road.height, axis=1, append=road.height[:, :1]))
+    typical = np.abs(road.slope).max() * road.dx
+    assert step.max() <= 1.01 * typical  # no jump anywhere, the lap seam included
+    # the rough section really is rougher: PSD factor 4^4 = 256, r.m.s. factor 16
+    x = np.arange(road.height.shape[1]) * road.dx
+    smooth, rough = road.height[0, (x > 5) & (x < 55)], road.height[0, (x > 65) & (x < 95)]
+    assert 5 < np.std(rough) / np.std(smooth) < 50
+
+
+def test_rear_wheels_meet_what_the_front_met():
+    road = course_road(SHORT, seed=1)
+    t = np.linspace(0.1, 4.0, 200)  # in the first section, 12 m/s
+    lag = BAJA.wheelbase / 12.0
+    z_now, rate_now, _ = course_wheel_inputs(road, t, BAJA.wheelbase)
+    z_later, rate_later, _ = course_wheel_inputs(road, t + lag, BAJA.wheelbase)
+    assert np.allclose(z_later[:, 3], z_now[:, 0], atol=1e-12)  # RR meets FR's road
+    assert np.allclose(z_later[:, 2], z_now[:, 1], atol=1e-12)  # RL meets FL's road
+    assert np.allclose(rate_later[:, 3], rate_now[:, 0], atol=1e-9)
+
+
+def test_rates_are_derivatives_of_the_inputs():
+    road = course_road(SHORT, seed=1)
+    t = np.arange(0, 8.0, 1e-4)
+    z, z_rate, x = course_wheel_inputs(road, t, BAJA.wheelbase)
+    central = (z[2:] - z[:-2]) / 2e-4
+    # leave out the kinks (the grid cells, 1 cm, at the ends of the roughness ramps around
+    # 0 and 60 m, where the Hermite interpolant smooths a corner) and the
+    # speed step at t = 5 s, where the rate itself jumps
+    kinks = np.array([-1.0, 1.0, 59.0, 60.0, 61.0, 99.0])
+    smooth = np.abs(t[1:-1] - 5.0) > 1e-3
+    for wheel, offset in ((0, 0.0), (1, 0.0), (2, BAJA.wheelbase), (3, BAJA.wheelbase)):
+        where = (x[1:-1] - offset) % SHORT.lap_length
+        far = np.min(np.abs(where[:, None] - (kinks % SHORT.lap_length)[None, :]), axis=1) > 0.025
+        error = np.abs(central[:, wheel] - z_rate[1:-1, wheel])[smooth & far]
+        assert error.max() < 1e-3 * np.abs(z_rate[:, wheel]).max(), wheel
+
+
+def test_stationary_road_variance_matches_iso_8608():
+    stats_course = Course((Section("road", "D", 2000.0, 10.0),), transition=0.0)
+    road = course_road(stats_course, seed=4)
+    expected = 1024e-6 * 0.1**2 * (1 / 0.011 - 1 / 2.83)
+    assert np.var(road.height[0]) == pytest.approx(expected, rel=0.15)
+    coherent = np.corrcoef(road.height[0], road.height[1])[0, 1]
+    assert 0.3 < coherent < 0.99  # long waves shared, short ones not
+
+
+def test_chunking_does_not_change_the_answer():
+    whole = ride_statistics("D", speed=10.0, duration=90.0, chunk=90.0)
+    pieces = ride_statistics("D", speed=10.0, duration=90.0, chunk=7.0)
+    for name in ("seat_weighted_rms", "seat_vdv", "seat_crest_factor"):
+        assert getattr(pieces, name) == pytest.approx(getattr(whole, name), rel=1e-9), name
+    assert pieces.seat_mtvv == pytest.approx(whole.seat_mtvv, rel=1e-11)
+    assert np.allclose(pieces.rms_acceleration, whole.rms_acceleration, rtol=1e-9)
+    assert np.array_equal(pieces.contact_loss_fraction, whole.contact_loss_fraction)
+    assert np.allclose(pieces.max_suspension_travel, whole.max_suspension_travel, rtol=1e-9)
+
+
+def test_course_statistics_and_section_doses():
+    stats = ride_statistics(BAJA_ENDURANCE_LAP, duration=300.0)
+    assert sum(stats.section_dose.values()) == pytest.approx(1.0)
+    worst = max(stats.section_dose, key=stats.section_dose.get)
+    assert worst in ("whoops", "rock garden")  # the roughest sections dominate the dose
+    assert stats.seat_vdv > 0 and stats.seat_mtvv >= stats.seat_weighted_rms
+    assert stats.comfort_reaction  # Annex C always gives at least one band
+
+
+def test_memory_does_not_grow_with_duration():
+    peaks = []
+    for duration in (60.0, 600.0):
+        tracemalloc.start()
+        ride_statistics(SHORT, duration=duration, chunk=30.0)
+        peaks.append(tracemalloc.get_traced_memory()[1])
+        tracemalloc.stop()
+    assert peaks[1] < 1.3 * peaks[0]
+
+
+def test_progress_text_on_a_terminal(capsys):
+    ride_statistics("B", speed=10.0, duration=20.0, chunk=10.0, progress=True)
+    err = capsys.readouterr().err
+    assert "20 / 20 s simulated" in err and "left" in err and "elapsed" in err
+
+
+def test_streaming_weighting_equals_whole_signal_weighting():
+    x = np.random.default_rng(0).standard_normal(20_000)
+    design = weighting_filter(1000.0)
+    streamed, _ = weight_chunk(x, design, weighting_state(design))
+    whole = weight(x, 1000.0)
+    lag = 8
+    settled = slice(10_000, None)  # after the two start-ups have died away
+    assert np.abs(streamed[lag:][settled] - whole[:-lag][settled]).max() < 1e-9
+
+
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: Course(()), "sections"),
+        (lambda: Section("x", "C", 0.0, 10.0), "length"),
+        (lambda: Section("x", "C", 10.0, -1.0), "speed"),
+        (lambda: Section("x", "Q", 10.0, 1.0), "road_class"),
+        (lambda: ride_statistics("C", speed=10.0, duration=10.0, chunk=0.0), "chunk"),
+        (lambda: ride_statistics("C", speed=10.0, duration=10.0, chunk=0.0005), "chunk"),
+        (lambda: ride_statistics("C", speed=10.0, duration=1e-4), "duration"),
+        (lambda: ride_statistics("C", duration=10.0), "speed"),
+        (lambda: ride_statistics(SHORT, speed=5.0, duration=10.0), "speed"),
+    ],
+)
+def test_bad_input(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
