@@ -161,8 +161,11 @@ def newmark_contact(
     v = np.zeros((steps, n))
     a = np.zeros((steps, n))
     force = np.zeros((steps, w))
-    u[0] = np.zeros(n) if u0 is None else np.asarray(u0, dtype=float)
-    v[0] = np.zeros(n) if v0 is None else np.asarray(v0, dtype=float)
+    for name, value, row in (("u0", u0, u), ("v0", v0, v)):
+        value = np.zeros(n) if value is None else np.asarray(value, dtype=float)
+        if value.shape != (n,) or not np.all(np.isfinite(value)):
+            raise ValueError(f"{name} must be finite with shape ({n},), got shape {value.shape}")
+        row[0] = value
 
     # Newmark constants (Rao, Sec. 11.7): a[j+1] = c0 (u[j+1] - u[j]) - c2 v[j] - c3 a[j]
     c0, c1 = 1 / (beta * dt**2), gamma / (beta * dt)
