@@ -1,8 +1,10 @@
 """Long runs at bounded memory: the 4-hour endurance race, streamed chunk by chunk.
 
-Each chunk carries over the Newmark state (u, v), the ISO 2631 weighting filter's
-state and the running-r.m.s. window, so cutting the run into chunks does not change
-the answer; only sums, maxima and the last second of the weighted signal are kept.
+Each chunk carries over the Newmark state (the modal state of the exact recurrence),
+the ISO 2631 weighting filter's state and the running-r.m.s. window, so cutting the run
+into chunks does not change the answer: every step's numbers are bit for bit the same,
+so MTVV is exactly the same and sums (r.m.s., VDV) differ only by the order of addition.
+Only sums, maxima and the last second of the weighted signal are kept.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.signal
 
 from .comfort import (
     comfort_reaction,
@@ -24,7 +27,7 @@ from .comfort import (
 )
 from .course import Course, Section, course_road, course_wheel_inputs, section_at
 from .fullcar import BAJA, FullCarParameters, _links, matrices, road_forces, tire_forces
-from .newmark import newmark
+from .newmark import newmark_recurrence
 
 STATIONARY_LAP_MAX = 20_000.0
 """Longest lap (m) synthesised for a single road class; longer runs repeat it."""
@@ -150,6 +153,63 @@ class _RunningWindow:
         return math.sqrt(self.maximum / self.n)
 
 
+class _ModalStream:
+    """Newmark's exact recurrence, as in the fast path of :func:`bajanb.newmark.newmark`,
+    run chunk by chunk with its modal state carried over.
+
+    Everything between the modal filters and the outputs is written as elementwise sums (no
+    matrix products), so each step's numbers come out bit for bit the same however the run
+    is cut into chunks. The car starts at rest at t = 0; loads act on the `loaded` DoF only.
+    """
+
+    def __init__(self, M, C, K, dt, loaded):
+        A, B0, B1 = newmark_recurrence(M, C, K, dt)
+        eigenvalues, W = np.linalg.eig(A)
+        if np.linalg.cond(W) > 1e5:
+            raise ValueError("the Newmark step matrix is nearly defective; use bajanb.newmark")
+        W_inv = np.linalg.inv(W)
+        keep = eigenvalues.imag >= 0  # conjugate pairs: one of each, counted twice
+        self.lam = eigenvalues[keep]
+        self.back = W[:, keep] * np.where(self.lam.imag > 0, 2.0, 1.0)
+        self.now = (W_inv[keep] @ B0)[:, loaded]
+        self.next = (W_inv[keep] @ B1)[:, loaded]
+        self.loaded = loaded
+        self.n = M.shape[0]
+        self.M_inv, self.C, self.K = np.linalg.inv(M), C, K
+        self.y = np.zeros(self.lam.size, dtype=complex)
+        self.last_load = None
+
+    def run(self, F):
+        """States (u, v, a) at the steps whose loads F (rows, shape (b, n)) are given."""
+        loads = F[:, self.loaded].T
+        if self.last_load is None:  # step 0: at rest
+            previous = np.concatenate([loads[:, :1], loads[:, :-1]], axis=1)
+        else:
+            previous = np.concatenate([self.last_load[:, None], loads[:, :-1]], axis=1)
+        y = np.empty((self.lam.size, loads.shape[1]), dtype=complex)
+        for i, root in enumerate(self.lam):
+            drive = np.zeros(loads.shape[1], dtype=complex)
+            for c in range(loads.shape[0]):
+                drive += self.now[i, c] * previous[c] + self.next[i, c] * loads[c]
+            if self.last_load is None:
+                drive[0] = 0.0  # y[0] = 0: the state at t = 0
+            y[i], _ = scipy.signal.lfilter([1.0], [1.0, -root], drive, zi=[root * self.y[i]])
+        self.y, self.last_load = y[:, -1], loads[:, -1]
+        state = np.zeros((2 * self.n, loads.shape[1]))
+        for k in range(2 * self.n):
+            for i in range(self.lam.size):
+                state[k] += (self.back[k, i] * y[i]).real
+        u, v = state[: self.n], state[self.n :]
+        a = np.zeros_like(u)
+        for k in range(self.n):
+            force = F[:, k].copy()
+            for m in range(self.n):
+                force -= self.C[k, m] * v[m] + self.K[k, m] * u[m]
+            for r in range(self.n):
+                a[r] += self.M_inv[r, k] * force
+        return u.T, v.T, a.T
+
+
 def _as_course(course_or_road_class, speed, duration):
     if isinstance(course_or_road_class, Course):
         if speed is not None:
@@ -235,16 +295,15 @@ def ride_statistics(
     travel = np.zeros(4)
     pulling = np.zeros(4)
     section_fourth = np.zeros(len(course.sections))
-    u0 = v0 = np.zeros(8)
+    stream = _ModalStream(M, C, K, dt, np.arange(4, 8))
     bar = _Progress(steps * dt, progress)
     previous_x = np.empty(0)
     for first in range(0, steps, chunk_steps):
-        last = min(first + chunk_steps, steps)  # own steps first .. last-1, run to `last`
-        t = np.arange(first, min(last + 1, steps)) * dt
+        last = min(first + chunk_steps, steps)  # steps first .. last-1
+        t = np.arange(first, last) * dt
         z, z_rate, x = course_wheel_inputs(road, t, params.wheelbase)
-        u, v, a = newmark(M, C, K, road_forces(params, z, z_rate), dt, u0, v0)
-        u0, v0 = u[-1], v[-1]  # the state at `last`, where the next chunk starts
-        own = slice(0, last - first)
+        u, v, a = stream.run(road_forces(params, z, z_rate))
+        own = slice(None)
         squares += np.sum(a[own] ** 2, axis=0)
         travel = np.maximum(travel, np.abs(u[own] @ suspension_rows.T).max(axis=0))
         pulling += np.sum(tire_forces(params, u[own], v[own], z[own], z_rate[own]) < 0, axis=0)

@@ -80,12 +80,28 @@ def test_stationary_road_variance_matches_iso_8608():
 def test_chunking_does_not_change_the_answer():
     whole = ride_statistics("D", speed=10.0, duration=90.0, chunk=90.0)
     pieces = ride_statistics("D", speed=10.0, duration=90.0, chunk=7.0)
-    for name in ("seat_weighted_rms", "seat_vdv", "seat_crest_factor"):
+    for name in ("seat_weighted_rms", "seat_vdv"):
         assert getattr(pieces, name) == pytest.approx(getattr(whole, name), rel=1e-9), name
-    assert pieces.seat_mtvv == pytest.approx(whole.seat_mtvv, rel=1e-11)
+    assert pieces.seat_mtvv == whole.seat_mtvv  # exactly: every step is bit for bit the same
+    assert pieces.seat_crest_factor == pytest.approx(whole.seat_crest_factor, rel=1e-12)
     assert np.allclose(pieces.rms_acceleration, whole.rms_acceleration, rtol=1e-9)
     assert np.array_equal(pieces.contact_loss_fraction, whole.contact_loss_fraction)
     assert np.allclose(pieces.max_suspension_travel, whole.max_suspension_travel, rtol=1e-9)
+
+
+def test_streamed_newmark_equals_the_fast_path():
+    from bajanb import matrices, newmark, road_forces, road_profile, wheel_inputs
+    from bajanb.endurance import _ModalStream
+
+    M, C, K = matrices()
+    profile = road_profile("H", 10.0, 20.0, 1e-3, seed=0)
+    F = road_forces(BAJA, *wheel_inputs(profile, BAJA.wheelbase))
+    reference = newmark(M, C, K, F, 1e-3)
+    stream = _ModalStream(M, C, K, 1e-3, np.arange(4, 8))
+    chunks = [stream.run(F[a:b]) for a, b in ((0, 6000), (6000, 6001), (6001, 20000))]
+    for i, expected in enumerate(reference):
+        streamed = np.concatenate([chunk[i] for chunk in chunks])
+        assert np.abs(streamed - expected).max() < 1e-12 * np.abs(expected).max()
 
 
 def test_course_statistics_and_section_doses():
