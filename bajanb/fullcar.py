@@ -191,7 +191,7 @@ def matrices(params=BAJA):
     Returns
     -------
     M : ndarray, shape (8, 8)
-        Mass matrix, diag(m1, m2, I_p, I_r, m3, m4, m6, m5), kg and kg m^2.
+        Mass matrix, diag(m1, m2, I_p, I_r, m3, m4, m5, m6), kg and kg m^2.
     C : ndarray, shape (8, 8)
         Damping matrix in N s/m (N m s/rad for the rotations).
     K : ndarray, shape (8, 8)
