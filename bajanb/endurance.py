@@ -303,13 +303,12 @@ def ride_statistics(
         t = np.arange(first, last) * dt
         z, z_rate, x = course_wheel_inputs(road, t, params.wheelbase)
         u, v, a = stream.run(road_forces(params, z, z_rate))
-        own = slice(None)
-        squares += np.sum(a[own] ** 2, axis=0)
-        travel = np.maximum(travel, np.abs(u[own] @ suspension_rows.T).max(axis=0))
-        pulling += np.sum(tire_forces(params, u[own], v[own], z[own], z_rate[own]) < 0, axis=0)
-        weighted, filter_state = weight_chunk(a[own, 0], design, filter_state)
+        squares += np.sum(a**2, axis=0)
+        travel = np.maximum(travel, np.abs(u @ suspension_rows.T).max(axis=0))
+        pulling += np.sum(tire_forces(params, u, v, z, z_rate) < 0, axis=0)
+        weighted, filter_state = weight_chunk(a[:, 0], design, filter_state)
         # the weighting lags by `lag` samples: drop its start-up, attribute doses by x
-        positions = np.concatenate([previous_x, x[own]])
+        positions = np.concatenate([previous_x, x])
         if first == 0:
             weighted = weighted[lag:]
         weighted_positions = positions[: weighted.size]
@@ -317,7 +316,9 @@ def ride_statistics(
         weighted_square += float(np.sum(weighted**2))
         fourth = weighted**4
         weighted_fourth += float(np.sum(fourth))
-        np.add.at(section_fourth, section_at(course, weighted_positions), fourth)
+        section_fourth += np.bincount(
+            section_at(course, weighted_positions), weights=fourth, minlength=section_fourth.size
+        )
         peak = max(peak, float(np.abs(weighted).max(initial=0.0)))
         weighted_count += weighted.size
         window.add(weighted**2)
