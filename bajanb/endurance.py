@@ -27,7 +27,7 @@ from .comfort import (
 )
 from .course import Course, Section, course_road, course_wheel_inputs, section_at
 from .fullcar import BAJA, FullCarParameters, _links, matrices, road_forces, tire_forces
-from .newmark import newmark_recurrence
+from .newmark import modal_recurrence
 
 STATIONARY_LAP_MAX = 20_000.0
 """Longest lap (m) synthesised for a single road class; longer runs repeat it."""
@@ -163,16 +163,11 @@ class _ModalStream:
     """
 
     def __init__(self, M, C, K, dt, loaded):
-        A, B0, B1 = newmark_recurrence(M, C, K, dt)
-        eigenvalues, W = np.linalg.eig(A)
-        if np.linalg.cond(W) > 1e5:
+        modes = modal_recurrence(M, C, K, dt)
+        if modes is None:
             raise ValueError("the Newmark step matrix is nearly defective; use bajanb.newmark")
-        W_inv = np.linalg.inv(W)
-        keep = eigenvalues.imag >= 0  # conjugate pairs: one of each, counted twice
-        self.lam = eigenvalues[keep]
-        self.back = W[:, keep] * np.where(self.lam.imag > 0, 2.0, 1.0)
-        self.now = (W_inv[keep] @ B0)[:, loaded]
-        self.next = (W_inv[keep] @ B1)[:, loaded]
+        self.lam, self.back = modes.eigenvalues, modes.back
+        self.now, self.next = modes.now[:, loaded], modes.next[:, loaded]
         self.loaded = loaded
         self.n = M.shape[0]
         self.M_inv, self.C, self.K = np.linalg.inv(M), C, K

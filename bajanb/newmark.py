@@ -14,6 +14,7 @@ Two implementations that return the same numbers:
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 import scipy.linalg
@@ -172,6 +173,51 @@ def newmark_recurrence(M, C, K, dt, beta=0.25, gamma=0.5):
     return A, B0, B1
 
 
+class ModalRecurrence(NamedTuple):
+    """The Newmark recurrence diagonalised, one mode of each conjugate pair (see :func:`newmark`).
+
+    With y = W^-1 x, each kept mode runs y[j+1] = lambda y[j] + now F[j] + next F[j+1] and
+    x = Re(back @ y) (``back`` already counts a complex mode twice, for its conjugate).
+
+    Attributes
+    ----------
+    eigenvalues : ndarray of complex, shape (m,)
+        The kept eigenvalues lambda of A: the real ones and those with positive imaginary part.
+    back : ndarray of complex, shape (2n, m)
+    now, next : ndarray of complex, shape (m, n)
+    projection : ndarray of complex, shape (m, 2n)
+        Rows of W^-1 for the kept modes: y[0] = projection @ x[0].
+    """
+
+    eigenvalues: np.ndarray
+    back: np.ndarray
+    now: np.ndarray
+    next: np.ndarray
+    projection: np.ndarray
+
+
+def modal_recurrence(M, C, K, dt, beta=0.25, gamma=0.5):
+    """Diagonalise the Newmark step of :func:`newmark_recurrence`.
+
+    Returns
+    -------
+    ModalRecurrence or None
+        None where the step matrix is nearly defective (eigenvector condition number
+        above 1e5, e.g. exact critical damping): then only the textbook loop is reliable.
+    """
+    A, B0, B1 = newmark_recurrence(M, C, K, dt, beta, gamma)
+    eigenvalues, W = np.linalg.eig(A)
+    if np.linalg.cond(W) > 1e5:
+        return None
+    W_inv = np.linalg.inv(W)
+    # A is real: its eigenvalues are real or come in exact conjugate pairs
+    keep = eigenvalues.imag >= 0
+    kept = eigenvalues[keep]
+    back = W[:, keep] * np.where(kept.imag > 0, 2.0, 1.0)
+    projection = W_inv[keep]
+    return ModalRecurrence(kept, back, projection @ B0, projection @ B1, projection)
+
+
 def newmark(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5, method="fast", block=16384):
     """Integrate M u'' + C u' + K u = F(t) by Newmark's method (Eq. 7).
 
@@ -227,25 +273,21 @@ def newmark(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5, method="fast
     if isinstance(block, bool) or not isinstance(block, (int, np.integer)) or block < 1:
         raise ValueError(f"block must be a whole number >= 1, got {block!r}")
     n = M.shape[0]
-    A, B0, B1 = newmark_recurrence(M, C, K, dt, beta, gamma)
-    eigenvalues, W = np.linalg.eig(A)
-    if np.linalg.cond(W) > 1e5:  # (nearly) defective step matrix, e.g. critical damping
+    modes = modal_recurrence(M, C, K, dt, beta, gamma)
+    if modes is None:  # (nearly) defective step matrix, e.g. critical damping
         return newmark_textbook(M, C, K, F, dt, u0, v0, beta, gamma)
-    W_inv = np.linalg.inv(W)
     loaded = np.flatnonzero(np.count_nonzero(F, axis=0))  # DoF that carry a load (wheels)
-    # A is real: its eigenvalues are real (overdamped modes, run as real filters) or come in
-    # exact conjugate pairs (run one of each pair as a complex filter, counted twice)
+    # real eigenvalues (overdamped modes) run as real filters, the others as complex ones
     groups = []
-    for select, weight in ((eigenvalues.imag == 0, 1.0), (eigenvalues.imag > 0, 2.0)):
-        lam = eigenvalues[select]
-        cast = np.real if weight == 1.0 else np.asarray
+    for select in (modes.eigenvalues.imag == 0, modes.eigenvalues.imag > 0):
+        cast = np.real if not np.any(modes.eigenvalues[select].imag) else np.asarray
         groups.append(
             (
-                cast(lam),
-                cast(W[:, select]) * weight,  # x = Re(back @ y)
-                cast(W_inv[select] @ B0[:, loaded]),  # h[j+1] = now F[j] + next F[j+1]
-                cast(W_inv[select] @ B1[:, loaded]),
-                cast(W_inv[select] @ np.concatenate([u0, v0])),  # y[0]
+                cast(modes.eigenvalues[select]),
+                cast(modes.back[:, select]),  # x = Re(back @ y)
+                cast(modes.now[select][:, loaded]),  # h[j+1] = now F[j] + next F[j+1]
+                cast(modes.next[select][:, loaded]),
+                cast(modes.projection[select] @ np.concatenate([u0, v0])),  # y[0]
             )
         )
     steps = F.shape[0]
