@@ -143,7 +143,8 @@ def simulate(
     seed : int, optional
         Road seed.
     method : {"fast", "textbook"}, optional
-        Newmark implementation of the linear model, see :func:`bajanb.newmark.newmark`.
+        Newmark implementation: :func:`bajanb.newmark.newmark` for the linear
+        model, :func:`bajanb.wheelhop.newmark_contact` for the unilateral one.
     tire_contact : {"linear", "unilateral"}, optional
         "linear" is the paper's model (tires may pull). "unilateral" lets a wheel
         leave the ground: nonlinear Newmark with Newton-Raphson,
@@ -194,6 +195,7 @@ def simulate(
             z_rate,
             stop_rows=_links(params)[0][1:],
             stops=bump_stops,
+            method=method,
         )
     return SimulationResult(
         profile.t,

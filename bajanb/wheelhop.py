@@ -15,12 +15,27 @@ the residual of a Newmark step is piecewise linear in u[j+1]. Newton-Raphson wit
 its exact tangent (the effective stiffness of the current set) then moves from set
 to set until the residual and the increment are below tolerance; the effective
 stiffness of each set is factorised once and cached.
+
+Two implementations give the same steps (to rounding):
+
+- ``method="textbook"``: that Newton-Raphson loop, one step at a time.
+- ``method="fast"``: event-driven. While the set does not change, a converged
+  Newmark step is an affine map of the state, x[j+1] = A x[j] + B r[j+1] with
+  x = (u, v, a) and r = (z, dz/dt, 1). A block of steps under the current set is
+  then one prefix scan with the powers A, A^2, A^4, ... (a few matrix products,
+  no Python loop over steps). The block is accepted up to the first step whose
+  forces contradict the set: that step is where Newton-Raphson would change set,
+  and the next block starts there with the set its forces point to, exactly the
+  iterate Newton-Raphson moves to. Every accepted step passes the textbook's
+  residual and increment tests, checked afterwards on the whole block; if one
+  does not, the rest of the run falls back to the textbook loop.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -58,6 +73,29 @@ class ConvergenceError(RuntimeError):
     """Newton-Raphson did not converge within a Newmark step."""
 
 
+class _Problem(NamedTuple):
+    """Everything a contact step needs (internal; all SI)."""
+
+    M: np.ndarray  # (n, n) structure without the tires
+    C: np.ndarray
+    K: np.ndarray
+    dt: float
+    beta: float
+    gamma: float
+    tire_dof: np.ndarray  # (w,)
+    kt: np.ndarray  # (w,) N/m
+    ct: np.ndarray  # (w,) N s/m
+    preload: np.ndarray  # (w,) static tire loads, N
+    z: np.ndarray  # (T, w) road under each tire, m
+    z_rate: np.ndarray  # (T, w) m/s
+    rows: np.ndarray  # (s, n) link stretches from u (s = 0 without stops)
+    stop_k: float  # N/m
+    low: float  # -compression, m
+    high: float  # extension, m
+    tolerance: float
+    max_iterations: int
+
+
 def newmark_contact(
     M,
     C,
@@ -77,6 +115,7 @@ def newmark_contact(
     gamma=0.5,
     tolerance=1e-10,
     max_iterations=30,
+    method="fast",
 ):
     """Newmark integration with unilateral tires and optional bump stops.
 
@@ -110,6 +149,10 @@ def newmark_contact(
         effective equation, at least the largest static load) and on the Newton
         increment (to the largest displacement).
     max_iterations : int, optional
+        Newton iterations (contact/stop sets tried) per step before giving up.
+    method : {"fast", "textbook"}, optional
+        "fast" is the event-driven block solver, "textbook" the step-by-step
+        Newton-Raphson loop (module docstring). Same steps to about 1e-12.
 
     Returns
     -------
@@ -134,6 +177,8 @@ def newmark_contact(
     >>> round(float(np.argmax(force[:, 0] > 0) * 1e-3), 3)
     0.101
     """
+    if method not in ("fast", "textbook"):
+        raise ValueError(f"method must be 'fast' or 'textbook', got {method!r}")
     M = check_symmetric("M", M)
     n = M.shape[0]
     C = check_symmetric("C", C, n)
@@ -156,92 +201,240 @@ def newmark_contact(
     if not (np.all(np.isfinite(z)) and np.all(np.isfinite(z_rate))):
         raise ValueError("z and z_rate must be finite")
     rows = np.zeros((0, n)) if stop_rows is None or stops is None else np.asarray(stop_rows, float)
+    problem = _Problem(
+        M, C, K, float(dt), beta, gamma, tire_dof, kt, ct, preload, z, z_rate, rows,
+        0.0 if stops is None else float(stops.stiffness),
+        -stops.compression if stops is not None else 0.0,
+        stops.extension if stops is not None else 0.0,
+        tolerance, max_iterations,
+    )  # fmt: skip
     steps = z.shape[0]
-    u = np.zeros((steps, n))
-    v = np.zeros((steps, n))
-    a = np.zeros((steps, n))
+    state = np.zeros((steps, 3 * n))  # rows (u, v, a); the results are views into it
     force = np.zeros((steps, w))
-    for name, value, row in (("u0", u0, u), ("v0", v0, v)):
+    for name, value, part in (("u0", u0, 0), ("v0", v0, 1)):
         value = np.zeros(n) if value is None else np.asarray(value, dtype=float)
         if value.shape != (n,) or not np.all(np.isfinite(value)):
             raise ValueError(f"{name} must be finite with shape ({n},), got shape {value.shape}")
-        row[0] = value
+        state[0, part * n : (part + 1) * n] = value
+    u0, v0 = state[0, :n], state[0, n : 2 * n]
+    force[0], contact, load, stop_state = _forces(problem, 0, u0, v0)
+    state[0, 2 * n :] = np.linalg.solve(M, load - C @ v0 - K @ u0)  # equilibrium at t = 0
+    if method == "textbook":
+        _newton(problem, state, force, 0, contact, stop_state)
+    else:
+        _event_driven(problem, state, force, contact, stop_state)
+    return state[:, :n], state[:, n : 2 * n], state[:, 2 * n :], force
 
-    # Newmark constants (Rao, Sec. 11.7): a[j+1] = c0 (u[j+1] - u[j]) - c2 v[j] - c3 a[j]
+
+def _constants(dt, beta, gamma):
+    """Newmark constants (Rao, Sec. 11.7): a[j+1] = c0 (u[j+1] - u[j]) - c2 v[j] - c3 a[j]."""
     c0, c1 = 1 / (beta * dt**2), gamma / (beta * dt)
     c2, c3 = 1 / (beta * dt), 1 / (2 * beta) - 1
     c4, c5 = gamma / beta - 1, dt / 2 * (gamma / beta - 2)
-    # effective load of the structure from the state at t_j: one product with [u; v; a]
-    history = np.hstack([c0 * M + c1 * C, c2 * M + c4 * C, c3 * M + c5 * C])
-    structure = np.hstack([M, C, K])  # residual: [M C K] [a; v; u] - load
-    stop_k = 0.0 if stops is None else stops.stiffness
-    low = -stops.compression if stops is not None else 0.0
-    high = stops.extension if stops is not None else 0.0
+    return c0, c1, c2, c3, c4, c5
+
+
+def _history(p):
+    """Effective load of the structure from the state at t_j, as one product with (u, v, a)."""
+    c0, c1, c2, c3, c4, c5 = _constants(p.dt, p.beta, p.gamma)
+    M, C = p.M, p.C
+    return np.hstack([c0 * M + c1 * C, c2 * M + c4 * C, c3 * M + c5 * C])
+
+
+def _inverse(p, contact, stop_state):
+    """Inverse effective stiffness (the exact Newton tangent) of one contact/stop set."""
+    c0, c1 = _constants(p.dt, p.beta, p.gamma)[:2]
+    effective = p.K + c0 * p.M + c1 * p.C
+    effective[p.tire_dof, p.tire_dof] += contact * (p.kt + c1 * p.ct)
+    engaged = p.rows[stop_state != 0]
+    effective += p.stop_k * engaged.T @ engaged
+    return np.linalg.inv(effective)
+
+
+def _stop_state(p, stretch):
+    """+1 where a link is past its extension stop, -1 past compression, else 0."""
+    return np.where(stretch > p.high, 1, np.where(stretch < p.low, -1, 0)).astype(np.int8)
+
+
+def _forces(p, j, u, v):
+    """Tire forces (>= 0), contact set, load on the structure and stop set at t_j.
+
+    `j` may be an index (u, v of shape (n,)) or a slice of steps (u, v of shape (k, n)).
+    """
+    raw = (
+        p.preload + p.kt * (p.z[j] - u[..., p.tire_dof]) + p.ct * (p.z_rate[j] - v[..., p.tire_dof])
+    )
+    load = np.zeros(u.shape)
+    load[..., p.tire_dof] = np.maximum(raw, 0.0) - p.preload
+    stretch = u @ p.rows.T
+    stop_state = _stop_state(p, stretch)
+    excess = np.where(stop_state > 0, stretch - p.high, 0.0) + np.where(
+        stop_state < 0, stretch - p.low, 0.0
+    )
+    load -= p.stop_k * (excess @ p.rows)
+    return np.maximum(raw, 0.0), (raw > 0).astype(float), load, stop_state
+
+
+def _newton(p, state, force, start, contact, stop_state):
+    """The textbook loop: Newton-Raphson at every step from `start` on, in place."""
+    n = p.M.shape[0]
+    c0, c1, c2, c3, c4, c5 = _constants(p.dt, p.beta, p.gamma)
+    history = _history(p)
+    structure = np.hstack([p.M, p.C, p.K])  # residual: [M C K] [a; v; u] - load
     cache = {}
 
-    def inverse(contact, state):
-        """Inverse effective stiffness (the exact Newton tangent) of one contact/stop set."""
-        key = (contact.tobytes(), state.tobytes())
+    def inverse(contact, stop_state):
+        key = (contact.tobytes(), stop_state.tobytes())
         if key not in cache:
-            effective = K + c0 * M + c1 * C
-            effective[tire_dof, tire_dof] += contact * (kt + c1 * ct)
-            engaged = rows[state != 0]
-            effective += stop_k * engaged.T @ engaged
-            cache[key] = np.linalg.inv(effective)
+            cache[key] = _inverse(p, contact, stop_state)
         return cache[key]
 
-    def forces(j, uu, vv):
-        """Tire forces (>= 0), contact set, stop load and stop set at t_j."""
-        raw = preload + kt * (z[j] - uu[tire_dof]) + ct * (z_rate[j] - vv[tire_dof])
-        load = np.zeros(n)
-        load[tire_dof] = np.maximum(raw, 0.0) - preload
-        state = np.zeros(rows.shape[0], dtype=np.int8)
-        if rows.shape[0]:
-            stretch = rows @ uu
-            state[stretch > high] = 1
-            state[stretch < low] = -1
-            excess = np.where(state > 0, stretch - high, 0.0) + np.where(
-                state < 0, stretch - low, 0.0
-            )
-            load -= stop_k * (rows.T @ excess)
-        return np.maximum(raw, 0.0), (raw > 0).astype(float), load, state
-
-    force[0], contact, load, state = forces(0, u[0], v[0])
-    a[0] = np.linalg.solve(M, load - C @ v[0] - K @ u[0])  # equilibrium at t = 0
-    load_scale = max(float(np.abs(preload).max()), 1.0)
-    for j in range(steps - 1):
-        un, vn, an = u[j], v[j], a[j]
-        base = history @ np.concatenate([un, vn, an])
+    load_scale = max(float(np.abs(p.preload).max()), 1.0)
+    for j in range(start, state.shape[0] - 1):
+        un, vn, an = state[j, :n], state[j, n : 2 * n], state[j, 2 * n :]
+        base = history @ state[j]
         # v[j+1] = c1 u[j+1] - moving, with `moving` known from step j
-        moving = (c1 * un + c4 * vn + c5 * an)[tire_dof]
-        road = preload + kt * z[j + 1] + ct * (z_rate[j + 1] + moving)
+        moving = (c1 * un + c4 * vn + c5 * an)[p.tire_dof]
+        road = p.preload + p.kt * p.z[j + 1] + p.ct * (p.z_rate[j + 1] + moving)
         # Newton-Raphson from the last step's contact/stop set; the residual is piecewise
         # linear, so a step that keeps its set lands on a zero residual
-        for _ in range(max_iterations):
+        for _ in range(p.max_iterations):
             constant = np.zeros(n)  # the set's tire and stop loads that do not depend on u[j+1]
-            constant[tire_dof] = contact * road - preload
-            if rows.shape[0]:
-                engaged = state != 0
-                offsets = np.where(state > 0, high, np.where(state < 0, low, 0.0))
-                constant += stop_k * rows[engaged].T @ offsets[engaged]
-            guess = inverse(contact, state) @ (base + constant)
+            constant[p.tire_dof] = contact * road - p.preload
+            if p.rows.shape[0]:
+                engaged = stop_state != 0
+                offsets = np.where(stop_state > 0, p.high, np.where(stop_state < 0, p.low, 0.0))
+                constant += p.stop_k * p.rows[engaged].T @ offsets[engaged]
+            guess = inverse(contact, stop_state) @ (base + constant)
             acc = c0 * (guess - un) - c2 * vn - c3 * an
-            vel = vn + dt * ((1 - gamma) * an + gamma * acc)
-            tires, new_contact, load, new_state = forces(j + 1, guess, vel)
+            vel = vn + p.dt * ((1 - p.gamma) * an + p.gamma * acc)
+            tires, new_contact, load, new_state = _forces(p, j + 1, guess, vel)
             residual = structure @ np.concatenate([acc, vel, guess]) - load
             increment = inverse(new_contact, new_state) @ residual
-            contact, state = new_contact, new_state
+            contact, stop_state = new_contact, new_state
             # the residual against the largest force of the step's equation (its rounding
             # floor), the increment against the largest displacement
             force_scale = max(load_scale, float(np.abs(base).max()))
-            small_residual = np.abs(residual).max() < tolerance * force_scale
-            small_increment = np.abs(increment).max() < tolerance * max(np.abs(guess).max(), 1e-6)
+            small_residual = np.abs(residual).max() < p.tolerance * force_scale
+            small_increment = np.abs(increment).max() < p.tolerance * max(np.abs(guess).max(), 1e-6)
             if small_residual and small_increment:
                 break
         else:
             raise ConvergenceError(
-                f"Newton-Raphson did not converge at step {j + 1} (t = {(j + 1) * dt:.6g} s) "
-                f"after {max_iterations} iterations: residual {np.abs(residual).max():.3g} N"
+                f"Newton-Raphson did not converge at step {j + 1} (t = {(j + 1) * p.dt:.6g} s) "
+                f"after {p.max_iterations} iterations: residual {np.abs(residual).max():.3g} N"
             )
-        u[j + 1], v[j + 1], a[j + 1], force[j + 1] = guess, vel, acc, tires
-    return u, v, a, force
+        state[j + 1, :n], state[j + 1, n : 2 * n], state[j + 1, 2 * n :] = guess, vel, acc
+        force[j + 1] = tires
+
+
+SHORTEST_BLOCK, LONGEST_BLOCK = 32, 1024  # steps; blocks double while the set holds
+
+
+def _affine_step(p, contact, stop_state):
+    """The converged Newmark step of one contact/stop set as x[j+1] = A x[j] + B r[j+1].
+
+    x = (u, v, a), shape (3n,); r = (z, dz/dt, 1), shape (2w + 1,). Returns the
+    transposes for row vectors: the powers (A^T, (A^T)^2, (A^T)^4, ...) up to
+    LONGEST_BLOCK, B^T, and the inverse tangent of the set.
+    """
+    n = p.M.shape[0]
+    c0, c1, c2, c3, c4, c5 = _constants(p.dt, p.beta, p.gamma)
+    inverse = _inverse(p, contact, stop_state)
+    eye, zero = np.eye(n), np.zeros((n, n))
+    on_tires = eye[:, p.tire_dof] * contact  # (n, w): the touching tires' columns
+    moving = np.hstack([c1 * eye, c4 * eye, c5 * eye])[p.tire_dof]  # (w, 3n)
+    engaged = stop_state != 0
+    offsets = np.where(stop_state > 0, p.high, np.where(stop_state < 0, p.low, 0.0))
+    constant = on_tires @ p.preload - eye[:, p.tire_dof] @ p.preload
+    constant += p.stop_k * p.rows[engaged].T @ offsets[engaged]
+    # u[j+1] = inverse (history x + touching tires' k_t z + c_t (dz/dt + moving x) + constant)
+    A_u = inverse @ (_history(p) + on_tires @ (p.ct[:, None] * moving))
+    B_u = inverse @ np.hstack([on_tires * p.kt, on_tires * p.ct, constant[:, None]])
+    # then the Newmark relations give a[j+1] and v[j+1]
+    A_a = c0 * A_u - np.hstack([c0 * eye, c2 * eye, c3 * eye])
+    A_v = np.hstack([zero, eye, p.dt * (1 - p.gamma) * eye]) + p.dt * p.gamma * A_a
+    A = np.vstack([A_u, A_v, A_a])
+    B = np.vstack([B_u, p.dt * p.gamma * c0 * B_u, c0 * B_u])
+    powers = [A.T]
+    while 2 ** len(powers) < LONGEST_BLOCK:
+        powers.append(powers[-1] @ powers[-1])
+    return powers, B.T, inverse
+
+
+def _event_driven(p, state, force, contact, stop_state):
+    """The fast path (module docstring): blocks of affine steps between set changes."""
+    steps, n, w, s = state.shape[0], p.M.shape[0], p.tire_dof.size, p.rows.shape[0]
+    road = np.hstack([p.z, p.z_rate, np.ones((steps, 1))])  # r[j] = (z, dz/dt, 1)
+    # one product per block gives, for every step: the raw tire forces and the link
+    # stretches (which decide the set), the structure's [K C M] (u, v, a) (equilibrium)
+    # and the effective load that step puts on the next (the textbook's force scale)
+    readout = np.zeros((3 * n, w + s))
+    readout[p.tire_dof, np.arange(w)] = -p.kt
+    readout[n + p.tire_dof, np.arange(w)] = -p.ct
+    readout[:n, w:] = p.rows.T
+    readout = np.hstack([readout, np.vstack([p.K, p.C, p.M]), _history(p).T])
+    from_road = np.zeros((steps, w + s))  # the road's part of the raw tire forces
+    from_road[:, :w] = p.preload + p.kt * p.z + p.ct * p.z_rate
+    load_scale = max(float(np.abs(p.preload).max()), 1.0)
+    offsets = np.array([p.low, 0.0, p.high])  # stop engaged at -1, 0, +1
+    maps = {}
+    contact = contact > 0
+    j, length, tries = 0, SHORTEST_BLOCK, 0
+    while j < steps - 1:
+        key = (contact.tobytes(), stop_state.tobytes())
+        if key not in maps:
+            maps[key] = _affine_step(p, contact, stop_state)
+        powers, B_T, inverse = maps[key]
+        size = min(length, steps - 1 - j)
+        x = road[j + 1 : j + 1 + size] @ B_T
+        x[0] += state[j] @ powers[0]
+        # prefix scan: x[k] = sum_i x[i] (A^T)^(k - i), with A^(2^l) doubling the reach
+        reach = 1
+        for power in powers:
+            if reach >= size:
+                break
+            x[reach:] += x[:-reach] @ power
+            reach *= 2
+        out = x @ readout
+        raw = out[:, :w] + from_road[j + 1 : j + 1 + size, :w]
+        wrong = np.any((raw > 0) != contact, axis=1)
+        if s:
+            stretch = out[:, w : w + s]
+            stops_now = _stop_state(p, stretch)
+            wrong |= np.any(stops_now != stop_state, axis=1)
+        kept = int(np.argmax(wrong)) if wrong.any() else size
+        if kept:
+            # the textbook's residual and increment tests on every kept step
+            residual = out[:kept, w + s : w + s + n].copy()
+            residual[:, p.tire_dof] -= np.maximum(raw[:kept], 0.0) - p.preload
+            if s:  # an engaged stop pushes back on its excess over the limit
+                excess = (stretch[:kept] - offsets[stop_state + 1]) * (stop_state != 0)
+                residual += p.stop_k * excess @ p.rows
+            base = np.vstack([state[j] @ readout[:, -n:], out[: kept - 1, -n:]])
+            force_scale = np.maximum(np.abs(base).max(axis=1), load_scale)
+            passed = (np.abs(residual).max(axis=1) < p.tolerance * force_scale) & (
+                np.abs(residual @ inverse.T).max(axis=1)
+                < p.tolerance * np.maximum(np.abs(x[:kept, :n]).max(axis=1), 1e-6)
+            )
+            good = kept if passed.all() else int(np.argmin(passed))
+            state[j + 1 : j + 1 + good] = x[:good]
+            force[j + 1 : j + 1 + good] = np.maximum(raw[:good], 0.0)
+            if good < kept:  # leave the step to the textbook loop, and the rest with it
+                _newton(p, state, force, j + good, contact.astype(float), stop_state)
+                return
+            j += kept
+        if kept == size:
+            length = min(2 * length, LONGEST_BLOCK)
+            continue
+        # step j + 1 contradicts the set: try the set its forces point to (a Newton iteration)
+        tries = 1 if kept else tries + 1
+        if tries >= p.max_iterations:
+            raise ConvergenceError(
+                f"Newton-Raphson did not converge at step {j + 1} (t = {(j + 1) * p.dt:.6g} s) "
+                f"after {p.max_iterations} iterations: the contact/stop set kept changing"
+            )
+        contact = raw[kept] > 0
+        if s:
+            stop_state = stops_now[kept]
+        length = SHORTEST_BLOCK

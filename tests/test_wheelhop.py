@@ -103,13 +103,122 @@ def test_bump_stops_limit_the_travel():
     assert travel_stopped < 0.02 + 0.02  # a stiff stop lets little past the limit
 
 
-def test_convergence_failure_names_the_step():
+@pytest.mark.parametrize("method", ["fast", "textbook"])
+def test_convergence_failure_names_the_step(method):
+    # tolerance 0 cannot be met: the fast path's check fails and hands the step to Newton
     zeros = np.zeros((10, 1))
     args = (np.eye(1) * MASS, np.zeros((1, 1)), np.zeros((1, 1)), 1e-4, [0], [K_TIRE], [0.0])
     with pytest.raises(ConvergenceError, match=r"step 1 \(t = 0.0001 s\) after 3 iterations"):
         newmark_contact(
-            *args, [MASS * G], zeros, zeros, u0=[-0.0123], tolerance=0.0, max_iterations=3
+            *args,
+            [MASS * G],
+            zeros,
+            zeros,
+            u0=[-0.0123],
+            tolerance=0.0,
+            max_iterations=3,
+            method=method,
         )
+
+
+@pytest.mark.parametrize("method", ["fast", "textbook"])
+def test_one_iteration_cannot_change_the_contact_set(method):
+    # with a single Newton iteration the first touchdown (step 1010 at dt = 1e-4) fails
+    zeros = np.zeros((2000, 1))
+    with pytest.raises(ConvergenceError, match=r"step 1010 \(t = 0.101 s\) after 1 iterations"):
+        newmark_contact(
+            np.eye(1) * MASS,
+            np.zeros((1, 1)),
+            np.zeros((1, 1)),
+            1e-4,
+            [0],
+            [K_TIRE],
+            [0.0],
+            [MASS * G],
+            zeros,
+            zeros,
+            u0=[DELTA + 0.05],
+            max_iterations=1,
+            method=method,
+        )
+
+
+def relative_difference(first, second):
+    return max(np.abs(x - y).max() / np.abs(y).max() for x, y in zip(first, second, strict=True))
+
+
+@pytest.mark.parametrize(
+    "road_class, duration, stops",
+    [
+        ("H", 0.5, None),  # 15 contact changes, wheels airborne 80 % of the time
+        ("H", 0.5, BumpStops(compression=0.03, extension=0.03, stiffness=2e5)),
+        ("E", 10.0, None),  # milder: about 330 contact changes
+        ("F", 1.0, BumpStops(compression=0.02, extension=0.02, stiffness=5e5)),
+    ],
+)
+def test_fast_path_takes_the_same_steps_as_textbook_newton(road_class, duration, stops):
+    # Short runs on the rough roads: wheel hop amplifies rounding (a 1e-15 change of the
+    # road moves the textbook result by 1e-6 within 13 s on class H), so after a few
+    # seconds two correct solvers part; measured here 1e-11 to 7e-11 on these windows
+    fast, textbook = (
+        simulate(
+            road_class,
+            speed=10.0,
+            duration=duration,
+            dt=1e-3,
+            tire_contact="unilateral",
+            bump_stops=stops,
+            method=method,
+        )
+        for method in ("fast", "textbook")
+    )
+    assert np.count_nonzero(np.diff(fast.tire_force == 0, axis=0)) >= 10  # the sets change
+    if stops is not None:
+        engaged = np.abs(fast.suspension_travel) > stops.compression
+        assert np.count_nonzero(np.diff(engaged, axis=0)) >= 10
+    fields = ("u", "v", "a", "tire_force")
+    first, second = ([getattr(r, name) for name in fields] for r in (fast, textbook))
+    assert relative_difference(first, second) < 1e-9
+
+
+def test_dropped_wheel_bounces_alike_in_both_methods():
+    # 0.5 s: lands, takes off, lands and takes off again. Over longer runs the bounces
+    # amplify rounding: a 1e-15 change of the drop height alone moves the textbook
+    # result by 7e-10 after 3 s (30 bounces), so 1e-9 is a test for short runs only
+    zeros = np.zeros((5_000, 1))
+    results = [
+        newmark_contact(
+            np.eye(1) * MASS,
+            np.zeros((1, 1)),
+            np.zeros((1, 1)),
+            1e-4,
+            [0],
+            [K_TIRE],
+            [20.0],
+            [MASS * G],
+            zeros,
+            zeros,
+            u0=[DELTA + 0.05],
+            method=method,
+        )
+        for method in ("fast", "textbook")
+    ]
+    assert np.count_nonzero(np.diff(results[0][3][:, 0] == 0)) == 4
+    assert relative_difference(*results) < 1e-9
+
+
+def test_long_class_h_runs_agree_in_their_statistics():
+    # Over 20 s single trajectories part (rounding grows e-fold every 0.4-0.8 s, for
+    # either method), but the physics they report must not
+    fast, textbook = (
+        simulate("H", 10.0, 20.0, 1e-3, tire_contact="unilateral", method=method)
+        for method in ("fast", "textbook")
+    )
+    assert (
+        np.abs(np.mean(fast.tire_force == 0, 0) - np.mean(textbook.tire_force == 0, 0)).max() < 0.01
+    )
+    seat = [np.sqrt(np.mean(r.dof("seat").a ** 2)) for r in (fast, textbook)]
+    assert seat[0] == pytest.approx(seat[1], rel=0.01)
 
 
 def test_bad_input():
