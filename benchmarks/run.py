@@ -137,21 +137,26 @@ def bench_wheelhop(quick):
     duration = 2.0 if quick else 20.0
     M, C, K, F = baja_forces(round(duration / 1e-3))
     repeats = 1 if quick else 3
+
+    def unilateral(method):
+        return bajanb.simulate("H", 10.0, duration, 1e-3, tire_contact="unilateral", method=method)
+
     linear_solver = median_time(lambda: bajanb.newmark(M, C, K, F, 1e-3), 5)
     linear = median_time(lambda: bajanb.simulate("H", 10.0, duration, 1e-3), 5)
-    nonlinear = median_time(
-        lambda: bajanb.simulate("H", 10.0, duration, 1e-3, tire_contact="unilateral"), repeats
-    )
+    fast = median_time(lambda: unilateral("fast"), 5)
+    textbook = median_time(lambda: unilateral("textbook"), repeats)
     return [
         (f"linear Newmark fast path alone, class H, {duration:g} s", linear_solver, ""),
         ("simulate, linear tires (road + fast path + tire forces)", linear, ""),
-        ("simulate, unilateral tires (Newton-Raphson)", nonlinear, ""),
+        ("simulate, unilateral tires, event-driven fast path", fast, ""),
+        ("simulate, unilateral tires, textbook Newton loop", textbook, ""),
         (
-            "ratio unilateral simulate / linear fast path alone",
-            nonlinear / linear_solver,
+            "ratio unilateral simulate (fast) / linear fast path alone",
+            fast / linear_solver,
             "target <= 20",
         ),
-        ("ratio unilateral simulate / linear simulate", nonlinear / linear, ""),
+        ("ratio unilateral simulate (fast) / linear simulate", fast / linear, ""),
+        ("ratio textbook Newton loop / event-driven fast path", textbook / fast, ""),
     ]
 
 
