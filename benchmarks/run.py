@@ -168,7 +168,13 @@ def bench_endurance(quick):
         "from bajanb.endurance import ride_statistics\n"
         "start = time.perf_counter()\n"
         f"ride_statistics(BAJA_ENDURANCE_LAP, duration={duration}, dt=1e-3, chunk=60.0)\n"
-        "print(time.perf_counter() - start, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)\n"
+        "peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss\n"
+        # ru_maxrss survives fork + exec (it would report this parent's peak); VmHWM is
+        # the high-water mark of the child's own address space
+        "for line in open('/proc/self/status'):\n"
+        "    if line.startswith('VmHWM:'):\n"
+        "        peak = int(line.split()[1])\n"
+        "print(time.perf_counter() - start, peak)\n"
     )
     out = subprocess.run(
         [sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True, text=True
