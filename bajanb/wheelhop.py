@@ -29,6 +29,12 @@ Two implementations give the same steps (to rounding):
   iterate Newton-Raphson moves to. Every accepted step passes the textbook's
   residual and increment tests, checked afterwards on the whole block; if one
   does not, the rest of the run falls back to the textbook loop.
+
+A hopping car is sensitive to small differences: on class H at 10 m/s a change of
+one part in 1e12 (or the rounding of another summation order) grows e-fold about
+every second, so two correct runs agree step for step over a second or two and in
+their statistics (airborne share, a_w) over any length, not digit for digit over
+twenty seconds (notebook 09).
 """
 
 from __future__ import annotations
@@ -152,7 +158,10 @@ def newmark_contact(
         Newton iterations (contact/stop sets tried) per step before giving up.
     method : {"fast", "textbook"}, optional
         "fast" is the event-driven block solver, "textbook" the step-by-step
-        Newton-Raphson loop (module docstring). Same steps to about 1e-12.
+        Newton-Raphson loop (module docstring). They take the same steps to
+        rounding: 1e-11 relative over half a second of class H, 1e-11 over 10 s of
+        class E. Over longer rough runs the two part, as any two roundings do
+        (module docstring).
 
     Returns
     -------
@@ -176,6 +185,21 @@ def newmark_contact(
     ...     np.zeros((steps, 1)), np.zeros((steps, 1)), u0=[m * g / k + 0.05])
     >>> round(float(np.argmax(force[:, 0] > 0) * 1e-3), 3)
     0.101
+
+    In flight, average-acceleration Newmark is exact, u = u0 - g t^2 / 2:
+
+    >>> t = np.arange(100) * 1e-3
+    >>> bool(np.abs(u[:100, 0] - (m * g / k + 0.05 - g * t**2 / 2)).max() < 1e-15)
+    True
+
+    and the textbook loop takes the same steps through the landing and the bounce
+    (to its own rounding, 2e-11 here: it forms a = c0 (u[j+1] - u[j]) - ..., c0 = 4e6):
+
+    >>> book = newmark_contact(
+    ...     np.eye(1) * m, np.zeros((1, 1)), np.zeros((1, 1)), 1e-3, [0], [k], [0.0], [m * g],
+    ...     np.zeros((steps, 1)), np.zeros((steps, 1)), u0=[m * g / k + 0.05], method="textbook")
+    >>> bool(np.abs(book[0] - u).max() < 1e-10 * np.abs(u).max())
+    True
     """
     if method not in ("fast", "textbook"):
         raise ValueError(f"method must be 'fast' or 'textbook', got {method!r}")
