@@ -27,8 +27,9 @@ Two implementations give the same steps (to rounding):
   forces contradict the set: that step is where Newton-Raphson would change set,
   and the next block starts there with the set its forces point to, exactly the
   iterate Newton-Raphson moves to. Every accepted step passes the textbook's
-  residual and increment tests, checked afterwards on the whole block; if one
-  does not, the rest of the run falls back to the textbook loop.
+  residual and increment tests, checked afterwards on the whole block. A step
+  that fails them, or whose set the first two tries do not settle, is left to
+  the textbook loop, and the blocks resume after it.
 
 A hopping car is sensitive to small differences: on class H at 10 m/s a change of
 one part in 1e12 (or the rounding of another summation order) grows e-fold about
@@ -299,8 +300,12 @@ def _forces(p, j, u, v):
     return np.maximum(raw, 0.0), (raw > 0).astype(float), load, stop_state
 
 
-def _newton(p, state, force, start, contact, stop_state):
-    """The textbook loop: Newton-Raphson at every step from `start` on, in place."""
+def _newton(p, state, force, start, contact, stop_state, end=None):
+    """The textbook loop: Newton-Raphson at every step from `start` to `end`, in place.
+
+    Fills state[start + 1 : end + 1] (to the last step by default) and returns the
+    contact and stop sets of the last step.
+    """
     n = p.M.shape[0]
     c0, c1, c2, c3, c4, c5 = _constants(p.dt, p.beta, p.gamma)
     history = _history(p)
@@ -314,7 +319,7 @@ def _newton(p, state, force, start, contact, stop_state):
         return cache[key]
 
     load_scale = max(float(np.abs(p.preload).max()), 1.0)
-    for j in range(start, state.shape[0] - 1):
+    for j in range(start, state.shape[0] - 1 if end is None else end):
         un, vn, an = state[j, :n], state[j, n : 2 * n], state[j, 2 * n :]
         base = history @ state[j]
         # v[j+1] = c1 u[j+1] - moving, with `moving` known from step j
@@ -350,6 +355,7 @@ def _newton(p, state, force, start, contact, stop_state):
             )
         state[j + 1, :n], state[j + 1, n : 2 * n], state[j + 1, 2 * n :] = guess, vel, acc
         force[j + 1] = tires
+    return contact, stop_state
 
 
 SHORTEST_BLOCK, LONGEST_BLOCK = 32, 1024  # steps; blocks double while the set holds
@@ -429,6 +435,7 @@ def _event_driven(p, state, force, contact, stop_state):
             wrong |= np.any(stops_now != stop_state, axis=1)
         kept = int(np.argmax(wrong)) if wrong.any() else size
         if kept:
+            tries = 0
             # the textbook's residual and increment tests on every kept step
             residual = out[:kept, w + s : w + s + n].copy()
             residual[:, p.tire_dof] -= np.maximum(raw[:kept], 0.0) - p.preload
@@ -444,21 +451,25 @@ def _event_driven(p, state, force, contact, stop_state):
             good = kept if passed.all() else int(np.argmin(passed))
             state[j + 1 : j + 1 + good] = x[:good]
             force[j + 1 : j + 1 + good] = np.maximum(raw[:good], 0.0)
-            if good < kept:  # leave the step to the textbook loop, and the rest with it
-                _newton(p, state, force, j + good, contact.astype(float), stop_state)
-                return
-            j += kept
+            j += good
+            if good < kept:  # a step failed the tests: leave it to the textbook loop
+                contact, stop_state = _newton(p, state, force, j, contact, stop_state, j + 1)
+                contact, j, length, tries = contact > 0, j + 1, SHORTEST_BLOCK, 0
+                continue
         if kept == size:
             length = min(2 * length, LONGEST_BLOCK)
             continue
-        # step j + 1 contradicts the set: try the set its forces point to (a Newton iteration)
-        tries = 1 if kept else tries + 1
-        if tries >= p.max_iterations:
-            raise ConvergenceError(
-                f"Newton-Raphson did not converge at step {j + 1} (t = {(j + 1) * p.dt:.6g} s) "
-                f"after {p.max_iterations} iterations: the contact/stop set kept changing"
-            )
-        contact = raw[kept] > 0
-        if s:
-            stop_state = stops_now[kept]
+        # step j + 1 contradicts the set
+        if tries == 0:  # Newton's next iterate: the set that step's forces point to
+            if p.max_iterations <= 1:
+                raise ConvergenceError(
+                    f"Newton-Raphson did not converge at step {j + 1} "
+                    f"(t = {(j + 1) * p.dt:.6g} s) after {p.max_iterations} iterations"
+                )
+            contact, tries = raw[kept] > 0, 1
+            if s:
+                stop_state = stops_now[kept]
+        else:  # that set does not hold either: a harder step, for the textbook loop
+            contact, stop_state = _newton(p, state, force, j, contact, stop_state, j + 1)
+            contact, j, tries = contact > 0, j + 1, 0
         length = SHORTEST_BLOCK

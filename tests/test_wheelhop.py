@@ -207,6 +207,36 @@ def test_dropped_wheel_bounces_alike_in_both_methods():
     assert relative_difference(*results) < 1e-9
 
 
+def test_a_step_the_first_two_sets_do_not_settle_goes_to_the_textbook_loop(monkeypatch):
+    # the whole car thrown at the ground (dt = 5 ms, stiff stops): at step 2 neither the
+    # last set nor the one its forces point to holds, so Newton needs a third iterate
+    import bajanb.wheelhop as wheelhop
+    from bajanb.fullcar import _links, matrices, static_wheel_loads, tire_damping, tire_stiffness
+
+    M, C, K = matrices(BAJA)
+    kt, ct = tire_stiffness(BAJA), tire_damping(BAJA)
+    wheels = np.arange(4, 8)
+    C[wheels, wheels] -= ct
+    K[wheels, wheels] -= kt
+    u0 = [-0.018, 0.016, -0.017, -0.003, 0.012, -0.037, 0.034, -0.023]
+    v0 = [-0.87, 0.08, 0.45, -0.23, -0.86, 0.62, -1.76, -1.03]
+    road = np.zeros((400, 4))
+    args = (M, C, K, 5e-3, wheels, kt, ct, static_wheel_loads(BAJA), road, road, u0, v0)
+    stops = dict(stop_rows=_links(BAJA)[0][1:], stops=BumpStops(0.03, 0.03, 5e5))
+    handed = []
+    newton = wheelhop._newton
+
+    def spy(p, state, force, start, contact, stop_state, end=None):
+        handed.append((start, end))
+        return newton(p, state, force, start, contact, stop_state, end)
+
+    monkeypatch.setattr(wheelhop, "_newton", spy)
+    fast = newmark_contact(*args, **stops)
+    assert handed == [(1, 2)]  # one step by the textbook loop, then blocks again
+    textbook = newmark_contact(*args, **stops, method="textbook")
+    assert relative_difference(fast, textbook) < 1e-9
+
+
 def test_long_class_h_runs_agree_in_their_statistics():
     # Over 20 s single trajectories part (rounding grows e-fold every 0.4-0.8 s, for
     # either method), but the physics they report must not
