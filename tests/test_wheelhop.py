@@ -10,7 +10,7 @@ G, MASS, K_TIRE = 9.80665, 10.0, 4.0e4
 DELTA = MASS * G / K_TIRE  # static deflection of the tire, m
 
 
-def drop(height, steps, dt=1e-4, damping=0.0):
+def drop(height, steps, dt=1e-4, damping=0.0, **options):
     """A lone wheel on its tire, released `height` above first touch."""
     zeros = np.zeros((steps, 1))
     return newmark_contact(
@@ -25,6 +25,7 @@ def drop(height, steps, dt=1e-4, damping=0.0):
         zeros,
         zeros,
         u0=[DELTA + height],
+        **options,
     )
 
 
@@ -124,23 +125,8 @@ def test_convergence_failure_names_the_step(method):
 @pytest.mark.parametrize("method", ["fast", "textbook"])
 def test_one_iteration_cannot_change_the_contact_set(method):
     # with a single Newton iteration the first touchdown (step 1010 at dt = 1e-4) fails
-    zeros = np.zeros((2000, 1))
     with pytest.raises(ConvergenceError, match=r"step 1010 \(t = 0.101 s\) after 1 iterations"):
-        newmark_contact(
-            np.eye(1) * MASS,
-            np.zeros((1, 1)),
-            np.zeros((1, 1)),
-            1e-4,
-            [0],
-            [K_TIRE],
-            [0.0],
-            [MASS * G],
-            zeros,
-            zeros,
-            u0=[DELTA + 0.05],
-            max_iterations=1,
-            method=method,
-        )
+        drop(0.05, 2000, max_iterations=1, method=method)
 
 
 def relative_difference(first, second):
@@ -184,25 +170,8 @@ def test_fast_path_takes_the_same_steps_as_textbook_newton(road_class, duration,
 def test_dropped_wheel_bounces_alike_in_both_methods():
     # 0.5 s: lands, takes off, lands and takes off again. Over longer runs the bounces
     # amplify rounding: a 1e-15 change of the drop height alone moves the textbook
-    # result by 7e-10 after 3 s (30 bounces), so 1e-9 is a test for short runs only
-    zeros = np.zeros((5_000, 1))
-    results = [
-        newmark_contact(
-            np.eye(1) * MASS,
-            np.zeros((1, 1)),
-            np.zeros((1, 1)),
-            1e-4,
-            [0],
-            [K_TIRE],
-            [20.0],
-            [MASS * G],
-            zeros,
-            zeros,
-            u0=[DELTA + 0.05],
-            method=method,
-        )
-        for method in ("fast", "textbook")
-    ]
+    # result by 7e-10 after 3 s (16 bounces), so 1e-9 is a test for short runs only
+    results = [drop(0.05, 5_000, damping=20.0, method=method) for method in ("fast", "textbook")]
     assert np.count_nonzero(np.diff(results[0][3][:, 0] == 0)) == 4
     assert relative_difference(*results) < 1e-9
 
