@@ -29,16 +29,18 @@ def drop(height, steps, dt=1e-4, damping=0.0, **options):
     )
 
 
-def test_dropped_wheel_settles_at_its_static_deflection():
-    u, v, a, force = drop(0.05, 40_000, damping=150.0)  # 4 s
+@pytest.mark.parametrize("method", ["fast", "textbook"])
+def test_dropped_wheel_settles_at_its_static_deflection(method):
+    u, v, a, force = drop(0.05, 40_000, damping=150.0, method=method)  # 4 s
     assert abs(u[-1, 0]) < 1e-6  # u is measured from static equilibrium
     assert force[-1, 0] == pytest.approx(MASS * G, rel=1e-5)
     assert force.min() >= 0
 
 
-def test_flight_time_matches_ballistic():
+@pytest.mark.parametrize("method", ["fast", "textbook"])
+def test_flight_time_matches_ballistic(method):
     dt = 1e-4
-    u, v, a, force = drop(0.05, 10_000, dt)
+    u, v, a, force = drop(0.05, 10_000, dt, method=method)
     airborne = force[:, 0] == 0
     first_touch = np.argmax(~airborne) * dt
     assert first_touch == pytest.approx(np.sqrt(2 * 0.05 / G), abs=2 * dt)
@@ -50,15 +52,17 @@ def test_flight_time_matches_ballistic():
     assert takeoff_speed == pytest.approx(np.sqrt(2 * G * 0.05), rel=1e-2)
 
 
-def test_energy_does_not_grow_in_an_undamped_bounce():
-    u, v, a, force = drop(0.05, 50_000)  # 5 s, about 10 bounces
+@pytest.mark.parametrize("method", ["fast", "textbook"])
+def test_energy_does_not_grow_in_an_undamped_bounce(method):
+    u, v, a, force = drop(0.05, 50_000, method=method)  # 5 s, about 10 bounces
     compression = np.maximum(DELTA - u[:, 0], 0)
     energy = 0.5 * MASS * v[:, 0] ** 2 + MASS * G * u[:, 0] + 0.5 * K_TIRE * compression**2
     assert energy.max() <= energy[0] * (1 + 1e-3)
     assert energy[-1] == pytest.approx(energy[0], rel=1e-2)
 
 
-def test_quarter_car_below_lift_off_equals_the_linear_model():
+@pytest.mark.parametrize("method", ["fast", "textbook"])
+def test_quarter_car_below_lift_off_equals_the_linear_model(method):
     m_body, m_wheel, k_s, c_s, k_t, c_t = 250.0, 10.0, 15000.0, 1500.0, 40000.0, 150.0
     M = np.diag([m_body, m_wheel])
     C = np.array([[c_s, -c_s], [-c_s, c_s]])
@@ -67,7 +71,9 @@ def test_quarter_car_below_lift_off_equals_the_linear_model():
     t = np.arange(5000) * 1e-3
     z = 0.005 * np.sin(2 * np.pi * 3 * t)[:, None]
     z_rate = 0.005 * 2 * np.pi * 3 * np.cos(2 * np.pi * 3 * t)[:, None]
-    u, v, a, force = newmark_contact(M, C, K, 1e-3, [1], [k_t], [c_t], [static], z, z_rate)
+    u, v, a, force = newmark_contact(
+        M, C, K, 1e-3, [1], [k_t], [c_t], [static], z, z_rate, method=method
+    )
     assert force.min() > 0  # below lift-off
     F = np.zeros((t.size, 2))
     F[:, 1] = k_t * z[:, 0] + c_t * z_rate[:, 0]
@@ -75,9 +81,10 @@ def test_quarter_car_below_lift_off_equals_the_linear_model():
     assert np.abs(u - u_lin).max() < 1e-9 * np.abs(u_lin).max()
 
 
-def test_full_car_without_lift_off_equals_linear():
+@pytest.mark.parametrize("method", ["fast", "textbook"])
+def test_full_car_without_lift_off_equals_linear(method):
     lin = simulate("C", speed=10.0, duration=5.0, dt=1e-3)
-    non = simulate("C", speed=10.0, duration=5.0, dt=1e-3, tire_contact="unilateral")
+    non = simulate("C", speed=10.0, duration=5.0, dt=1e-3, tire_contact="unilateral", method=method)
     assert non.tire_force.min() > 0
     assert np.abs(non.u - lin.u).max() < 1e-9 * np.abs(lin.u).max()
     assert np.abs(non.tire_force - lin.tire_force).max() < 1e-9 * np.abs(lin.tire_force).max()
