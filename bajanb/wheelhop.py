@@ -227,12 +227,25 @@ def newmark_contact(
         raise ValueError("z and z_rate must be finite")
     rows = np.zeros((0, n)) if stop_rows is None or stops is None else np.asarray(stop_rows, float)
     problem = _Problem(
-        M, C, K, float(dt), beta, gamma, tire_dof, kt, ct, preload, z, z_rate, rows,
-        0.0 if stops is None else float(stops.stiffness),
-        -stops.compression if stops is not None else 0.0,
-        stops.extension if stops is not None else 0.0,
-        tolerance, max_iterations,
-    )  # fmt: skip
+        M=M,
+        C=C,
+        K=K,
+        dt=float(dt),
+        beta=beta,
+        gamma=gamma,
+        tire_dof=tire_dof,
+        kt=kt,
+        ct=ct,
+        preload=preload,
+        z=z,
+        z_rate=z_rate,
+        rows=rows,
+        stop_k=0.0 if stops is None else float(stops.stiffness),
+        low=0.0 if stops is None else -stops.compression,
+        high=0.0 if stops is None else stops.extension,
+        tolerance=tolerance,
+        max_iterations=max_iterations,
+    )
     steps = z.shape[0]
     state = np.zeros((steps, 3 * n))  # rows (u, v, a); the results are views into it
     force = np.zeros((steps, w))
@@ -281,6 +294,11 @@ def _stop_state(p, stretch):
     return np.where(stretch > p.high, 1, np.where(stretch < p.low, -1, 0)).astype(np.int8)
 
 
+def _stop_limits(p, stop_state):
+    """The limit each link's engaged stop pushes back from, m (0 where none is engaged)."""
+    return np.where(stop_state > 0, p.high, np.where(stop_state < 0, p.low, 0.0))
+
+
 def _forces(p, j, u, v):
     """Tire forces (>= 0), contact set, load on the structure and stop set at t_j.
 
@@ -293,9 +311,7 @@ def _forces(p, j, u, v):
     load[..., p.tire_dof] = np.maximum(raw, 0.0) - p.preload
     stretch = u @ p.rows.T
     stop_state = _stop_state(p, stretch)
-    excess = np.where(stop_state > 0, stretch - p.high, 0.0) + np.where(
-        stop_state < 0, stretch - p.low, 0.0
-    )
+    excess = (stretch - _stop_limits(p, stop_state)) * (stop_state != 0)
     load -= p.stop_k * (excess @ p.rows)
     return np.maximum(raw, 0.0), (raw > 0).astype(float), load, stop_state
 
@@ -330,10 +346,7 @@ def _newton(p, state, force, start, contact, stop_state, end=None):
         for _ in range(p.max_iterations):
             constant = np.zeros(n)  # the set's tire and stop loads that do not depend on u[j+1]
             constant[p.tire_dof] = contact * road - p.preload
-            if p.rows.shape[0]:
-                engaged = stop_state != 0
-                offsets = np.where(stop_state > 0, p.high, np.where(stop_state < 0, p.low, 0.0))
-                constant += p.stop_k * p.rows[engaged].T @ offsets[engaged]
+            constant += p.stop_k * p.rows.T @ _stop_limits(p, stop_state)
             guess = inverse(contact, stop_state) @ (base + constant)
             acc = c0 * (guess - un) - c2 * vn - c3 * an
             vel = vn + p.dt * ((1 - p.gamma) * an + p.gamma * acc)
@@ -374,10 +387,8 @@ def _affine_step(p, contact, stop_state):
     eye, zero = np.eye(n), np.zeros((n, n))
     on_tires = eye[:, p.tire_dof] * contact  # (n, w): the touching tires' columns
     moving = np.hstack([c1 * eye, c4 * eye, c5 * eye])[p.tire_dof]  # (w, 3n)
-    engaged = stop_state != 0
-    offsets = np.where(stop_state > 0, p.high, np.where(stop_state < 0, p.low, 0.0))
     constant = on_tires @ p.preload - eye[:, p.tire_dof] @ p.preload
-    constant += p.stop_k * p.rows[engaged].T @ offsets[engaged]
+    constant += p.stop_k * p.rows.T @ _stop_limits(p, stop_state)
     # u[j+1] = inverse (history x + touching tires' k_t z + c_t (dz/dt + moving x) + constant)
     A_u = inverse @ (_history(p) + on_tires @ (p.ct[:, None] * moving))
     B_u = inverse @ np.hstack([on_tires * p.kt, on_tires * p.ct, constant[:, None]])
@@ -407,7 +418,6 @@ def _event_driven(p, state, force, contact, stop_state):
     from_road = np.zeros((steps, w + s))  # the road's part of the raw tire forces
     from_road[:, :w] = p.preload + p.kt * p.z + p.ct * p.z_rate
     load_scale = max(float(np.abs(p.preload).max()), 1.0)
-    offsets = np.array([p.low, 0.0, p.high])  # stop engaged at -1, 0, +1
     maps = {}
     contact = contact > 0
     j, length, tries = 0, SHORTEST_BLOCK, 0
@@ -440,7 +450,7 @@ def _event_driven(p, state, force, contact, stop_state):
             residual = out[:kept, w + s : w + s + n].copy()
             residual[:, p.tire_dof] -= np.maximum(raw[:kept], 0.0) - p.preload
             if s:  # an engaged stop pushes back on its excess over the limit
-                excess = (stretch[:kept] - offsets[stop_state + 1]) * (stop_state != 0)
+                excess = (stretch[:kept] - _stop_limits(p, stop_state)) * (stop_state != 0)
                 residual += p.stop_k * excess @ p.rows
             base = np.vstack([state[j] @ readout[:, -n:], out[: kept - 1, -n:]])
             force_scale = np.maximum(np.abs(base).max(axis=1), load_scale)
