@@ -3,12 +3,34 @@ subjected to excitation by irregular road profile".
 
 Modules, one physical concept each: :mod:`bajanb.road` (ISO 8608 road, Eqs. 1-6),
 :mod:`bajanb.fullcar` (8-DoF model, Table 2), :mod:`bajanb.modal` (Tables 4, 5),
-:mod:`bajanb.newmark` (Newmark integration), :mod:`bajanb.simulate` (all of it in one call),
+:mod:`bajanb.integration` (Newmark), :mod:`bajanb.simulation` (all of it in one call),
 :mod:`bajanb.comfort` (ISO 2631-1), :mod:`bajanb.spectral` (frequency-domain response),
 :mod:`bajanb.design` (suspension sweeps), :mod:`bajanb.wheelhop` (unilateral tires),
-:mod:`bajanb.course` and :mod:`bajanb.endurance` (lap courses, streamed long runs).
+:mod:`bajanb.course` and :mod:`bajanb.endurance` (lap courses, streamed long runs),
+:mod:`bajanb.explorer` and :mod:`bajanb.plots` (the notebooks' figures), :mod:`bajanb.paper`
+(the paper's printed tables), :mod:`bajanb.exercises` (checks for the exercises).
+
+Every submodule is imported here, so ``bajanb.<module>`` is always that module; no name
+re-exported below is also the name of a module.
 """
 
+from . import (  # noqa: F401  (bajanb.<module> is always that module)
+    comfort,
+    course,
+    design,
+    endurance,
+    exercises,
+    explorer,
+    fullcar,
+    integration,
+    modal,
+    paper,
+    plots,
+    road,
+    simulation,
+    spectral,
+    wheelhop,
+)
 from .comfort import (
     comfort_reaction,
     crest_factor,
@@ -34,8 +56,8 @@ from .fullcar import (
     suspension_travel,
     tire_forces,
 )
+from .integration import newmark, newmark_recurrence, newmark_textbook
 from .modal import Modes, free_vibration, modal_analysis
-from .newmark import newmark, newmark_recurrence, newmark_textbook
 from .road import (
     CLASS_BOUNDS,
     CLASSES,
@@ -48,13 +70,22 @@ from .road import (
     temporal_psd,
     wheel_inputs,
 )
-from .simulate import SimulationResult, dof_index, simulate
-from .spectral import acceleration_rms, comfort_map, receptance, spectral_response
+from .simulation import SimulationResult, dof_index, simulate
+from .spectral import (
+    acceleration_rms,
+    comfort_map,
+    lift_off_probability,
+    receptance,
+    spectral_response,
+)
+from .wheelhop import BumpStops, ConvergenceError
 
 __version__ = "0.1.0"
 
 __all__ = [
     "BAJA",
+    "BumpStops",
+    "ConvergenceError",
     "BAJA_ENDURANCE_LAP",
     "Course",
     "RideStatistics",
@@ -62,6 +93,7 @@ __all__ = [
     "ride_statistics",
     "acceleration_rms",
     "comfort_map",
+    "lift_off_probability",
     "comfort_reaction",
     "crest_factor",
     "health_guidance",

@@ -27,7 +27,7 @@ from .comfort import (
 )
 from .course import Course, Section, course_road, course_wheel_inputs, section_at
 from .fullcar import BAJA, FullCarParameters, _links, matrices, road_forces, tire_forces
-from .newmark import modal_recurrence
+from .integration import modal_recurrence
 
 STATIONARY_LAP_MAX = 20_000.0
 """Longest lap (m) synthesised for a single road class; longer runs repeat it."""
@@ -154,7 +154,7 @@ class _RunningWindow:
 
 
 class _ModalStream:
-    """Newmark's exact recurrence, as in the fast path of :func:`bajanb.newmark.newmark`,
+    """Newmark's exact recurrence, as in the fast path of :func:`bajanb.integration.newmark`,
     run chunk by chunk with its modal state carried over.
 
     Everything between the modal filters and the outputs is written as elementwise sums (no
@@ -165,7 +165,9 @@ class _ModalStream:
     def __init__(self, M, C, K, dt, loaded):
         modes = modal_recurrence(M, C, K, dt)
         if modes is None:
-            raise ValueError("the Newmark step matrix is nearly defective; use bajanb.newmark")
+            raise ValueError(
+                "the Newmark step matrix is nearly defective; use bajanb.integration.newmark"
+            )
         self.lam, self.back = modes.eigenvalues, modes.back
         self.now, self.next = modes.now[:, loaded], modes.next[:, loaded]
         self.loaded = loaded

@@ -2,7 +2,7 @@
 
 :func:`seat_response` does all the computing (pytest tests it, a benchmark times
 it); :func:`show_seat_response` draws it and prints the readout, and is what
-``ipywidgets.interact`` calls in notebook 05.
+``ipywidgets.interact`` calls in notebook 07.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import scipy.signal
 
 from .design import scale_suspension
 from .fullcar import BAJA, FullCarParameters
-from .simulate import simulate
+from .simulation import simulate
 
 
 @dataclass(frozen=True)
@@ -146,7 +146,7 @@ def readout(response):
 def show_seat_response(road_class="H", speed_kmh=36.0, stiffness_scale=1.0, damping_scale=1.0):
     """Plot seat acceleration against time and its PSD, and print the RMS readout.
 
-    The function behind notebook 05's sliders (needs matplotlib). It returns
+    The function behind notebook 07's sliders (needs matplotlib). It returns
     nothing, so ``interact`` shows only the figure and the readout.
     """
     import matplotlib.pyplot as plt

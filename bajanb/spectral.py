@@ -4,7 +4,7 @@ For a linear time-invariant car the response PSD follows from the road PSD
 without any time simulation: S_u(f) = H(f) S_z(f) H(f)^H, with H the receptance
 from the four wheel inputs to the 8 DoF and S_z the 4x4 cross-spectral matrix of
 the wheel inputs. RMS values are square roots of band integrals of the diagonal.
-This is the stationary limit of what :func:`bajanb.simulate.simulate` computes.
+This is the stationary limit of what :func:`bajanb.simulation.simulate` computes.
 """
 
 from __future__ import annotations
@@ -12,9 +12,19 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.special
 
 from .comfort import weighting_response
-from .fullcar import BAJA, FullCarParameters, _links, matrices, tire_damping, tire_stiffness
+from .fullcar import (
+    BAJA,
+    GRAVITY,
+    FullCarParameters,
+    _links,
+    matrices,
+    static_wheel_loads,
+    tire_damping,
+    tire_stiffness,
+)
 from .road import ISO_BAND, coherence, roughness_coefficient, temporal_psd
 
 WHEEL_DOF = slice(4, 8)
@@ -247,3 +257,51 @@ def comfort_map(road_classes, speeds, params=BAJA, curve="Wk", dof=0):
         [roughness_coefficient(c) / roughness_coefficient(reference) for c in road_classes]
     )
     return scale[:, None] * per_speed[None, :]
+
+
+def lift_off_probability(road_class, speed, params=BAJA, gravity=GRAVITY):
+    """Share of time each tire would pull, P(F_tire < 0), for a Gaussian road.
+
+    A linear car on a Gaussian road has a Gaussian dynamic tire force of r.m.s.
+    sigma_F (:attr:`SpectralResponse.tire_load_rms`) on top of the static load
+    F_s (:func:`bajanb.fullcar.static_wheel_loads`). The total force is negative,
+    a tire that glued to the road would pull it down, with probability
+    Phi(-F_s / sigma_F). This is a statistic of the road class and speed, not of
+    one random record, so it is the criterion for "does the linear model hold".
+
+    Parameters
+    ----------
+    road_class : str or float
+        Class "A".."H" or Gd(n0) in m^3.
+    speed : float
+        Vehicle speed in m/s.
+    params : FullCarParameters, optional
+        The car (default Table 2's).
+    gravity : float, optional
+        Gravitational acceleration in m/s^2.
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        Probability (0 to 1) per tire, FR, FL, RL, RR.
+
+    Examples
+    --------
+    On class C at 36 km/h a tire would pull a few millionths of the time; on
+    class H close to half of it (sigma_F is then several times the static load):
+
+    >>> p_c, p_h = lift_off_probability("C", 10.0), lift_off_probability("H", 10.0)
+    >>> bool(p_c.max() < 1e-5), bool(p_h.min() > 0.4)
+    (True, True)
+
+    It is Phi(-F_s / sigma_F) exactly:
+
+    >>> import scipy.stats
+    >>> r = spectral_response("E", 10.0)
+    >>> z = static_wheel_loads() / r.tire_load_rms
+    >>> bool(np.allclose(lift_off_probability("E", 10.0), scipy.stats.norm.sf(z), rtol=1e-12))
+    True
+    """
+    sigma = spectral_response(road_class, speed, params).tire_load_rms
+    static = static_wheel_loads(params, gravity)
+    return 0.5 * scipy.special.erfc(static / (sigma * np.sqrt(2.0)))

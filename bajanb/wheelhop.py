@@ -35,7 +35,7 @@ A hopping car is sensitive to small differences: on class H at 10 m/s a change o
 one part in 1e12 (or the rounding of another summation order) grows e-fold about
 every second, so two correct runs agree step for step over a second or two and in
 their statistics (airborne share, a_w) over any length, not digit for digit over
-twenty seconds (notebook 09).
+twenty seconds (notebook 10).
 """
 
 from __future__ import annotations
@@ -150,7 +150,7 @@ def newmark_contact(
     stops : BumpStops, optional
         Bump-stop limits and stiffness, used with `stop_rows`.
     beta, gamma : float, optional
-        Newmark parameters, as in :func:`bajanb.newmark.newmark`.
+        Newmark parameters, as in :func:`bajanb.integration.newmark`.
     tolerance : float, optional
         Relative tolerance on the residual (to the largest force of the step's
         effective equation, at least the largest static load) and on the Newton

@@ -1,4 +1,4 @@
-"""The explorer's pure function (notebook 05's sliders call it)."""
+"""The explorer's pure function (notebook 07's sliders call it)."""
 
 import numpy as np
 import pytest

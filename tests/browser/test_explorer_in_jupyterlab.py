@@ -1,4 +1,4 @@
-"""Notebook 05 in a real JupyterLab, driven by headless Chromium.
+"""Notebook 07 in a real JupyterLab, driven by headless Chromium.
 
 Starts JupyterLab on 127.0.0.1 with fresh settings and a copy of the notebook, runs all
 cells, moves the road-class and speed sliders, and checks that the figure and the RMS
@@ -22,7 +22,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-NOTEBOOK = ROOT / "notebooks" / "05-interactive-explorer.ipynb"
+NOTEBOOK = ROOT / "notebooks" / "07-interactive-explorer.ipynb"
 ARTIFACTS = Path(__file__).resolve().parent / "artifacts"
 CHROMIUM_FLAGS = [
     "--headless",
@@ -45,7 +45,7 @@ def free_port():
 
 @pytest.fixture
 def jupyterlab(tmp_path):
-    """A JupyterLab server on a copy of notebook 05; yields its base URL, then stops it."""
+    """A JupyterLab server on a copy of notebook 07; yields its base URL, then stops it."""
     work = tmp_path / "work"
     work.mkdir()
     # Lab autosaves: never serve the original. Outputs are cleared, so what the test reads

@@ -21,7 +21,7 @@ from .fullcar import (
     tire_forces,
     tire_stiffness,
 )
-from .newmark import newmark
+from .integration import newmark
 from .road import road_profile, wheel_inputs
 from .wheelhop import BumpStops, newmark_contact
 
@@ -143,7 +143,7 @@ def simulate(
     seed : int, optional
         Road seed.
     method : {"fast", "textbook"}, optional
-        Newmark implementation: :func:`bajanb.newmark.newmark` for the linear
+        Newmark implementation: :func:`bajanb.integration.newmark` for the linear
         model, :func:`bajanb.wheelhop.newmark_contact` for the unilateral one.
     tire_contact : {"linear", "unilateral"}, optional
         "linear" is the paper's model (tires may pull). "unilateral" lets a wheel

@@ -8,7 +8,7 @@ import pytest
 import bajanb
 from bajanb import BAJA, DOF_NAMES, dof_index, simulate
 from bajanb.fullcar import matrices, road_forces
-from bajanb.newmark import newmark
+from bajanb.integration import newmark
 from bajanb.road import road_profile, wheel_inputs
 
 

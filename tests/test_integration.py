@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from bajanb import BAJA, free_vibration, matrices, newmark, newmark_textbook, road_forces
-from bajanb.newmark import newmark_recurrence
+from bajanb.integration import newmark_recurrence
 from bajanb.road import road_profile, wheel_inputs
 
 CHAIN_M = np.diag([2.0, 1.5, 1.0, 0.5])
