@@ -57,7 +57,7 @@ from .fullcar import (
     tire_forces,
 )
 from .integration import newmark, newmark_recurrence, newmark_textbook
-from .modal import Modes, free_vibration, modal_analysis
+from .modal import DampedModes, Modes, damped_modes, free_vibration, modal_analysis
 from .road import (
     CLASS_BOUNDS,
     CLASSES,
@@ -112,7 +112,9 @@ __all__ = [
     "ISO_BAND",
     "WHEEL_NAMES",
     "FullCarParameters",
+    "DampedModes",
     "Modes",
+    "damped_modes",
     "free_vibration",
     "RoadProfile",
     "SimulationResult",
