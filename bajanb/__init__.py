@@ -53,6 +53,8 @@ from .fullcar import (
     matrices,
     road_forces,
     static_wheel_loads,
+    structure_matrices,
+    suspension_rows,
     suspension_travel,
     tire_forces,
 )
@@ -131,6 +133,8 @@ __all__ = [
     "simulate",
     "spatial_psd",
     "static_wheel_loads",
+    "structure_matrices",
+    "suspension_rows",
     "suspension_travel",
     "tire_forces",
     "temporal_psd",

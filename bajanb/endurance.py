@@ -26,7 +26,14 @@ from .comfort import (
     weighting_state,
 )
 from .course import Course, Section, course_road, course_wheel_inputs, section_at
-from .fullcar import BAJA, FullCarParameters, _links, matrices, road_forces, tire_forces
+from .fullcar import (
+    BAJA,
+    FullCarParameters,
+    matrices,
+    road_forces,
+    suspension_rows,
+    tire_forces,
+)
 from .integration import modal_recurrence
 
 STATIONARY_LAP_MAX = 20_000.0
@@ -281,7 +288,7 @@ def ride_statistics(
         raise ValueError(f"dt is too coarse: use dt < {1 / (2 * 2.83 * course.top_speed):.4g} s")
     road = course_road(course, seed)
     M, C, K = matrices(params)
-    suspension_rows = _links(params)[0][1:]
+    rows = suspension_rows(params)
     design = weighting_filter(fs, "Wk")
     filter_state = weighting_state(design)
     window = _RunningWindow(round(fs))
@@ -301,7 +308,7 @@ def ride_statistics(
         z, z_rate, x = course_wheel_inputs(road, t, params.wheelbase)
         u, v, a = stream.run(road_forces(params, z, z_rate))
         squares += np.sum(a**2, axis=0)
-        travel = np.maximum(travel, np.abs(u @ suspension_rows.T).max(axis=0))
+        travel = np.maximum(travel, np.abs(u @ rows.T).max(axis=0))
         pulling += np.sum(tire_forces(params, u, v, z, z_rate) < 0, axis=0)
         weighted, filter_state = weight_chunk(a[:, 0], design, filter_state)
         # the weighting lags by `lag` samples: drop its start-up, attribute doses by x

@@ -180,6 +180,67 @@ def tire_damping(params=BAJA):
     return np.array([params.front_tire_damping] * 2 + [params.rear_tire_damping] * 2)
 
 
+def suspension_rows(params=BAJA):
+    """Rows that map the DoF vector to the four suspension stretches, shape (4, 8).
+
+    Row i gives body point minus wheel at corner i (FR, FL, RL, RR): with
+    u = (z1..z8), ``suspension_rows(params) @ u`` is z2 - x_i z3 - y_i z4 - z_(5+i), in m,
+    positive when the suspension extends. These are the rows r of springs k2..k5 and
+    dampers c2..c5 in K = sum k r r^T (see the module docstring).
+
+    Parameters
+    ----------
+    params : FullCarParameters, optional
+        The car (default Table 2's); its corner positions (l_f, l_r, b_l, b_r) in m.
+
+    Returns
+    -------
+    ndarray, shape (4, 8)
+        Dimensionless for z2 and the wheels, m/rad for pitch and roll.
+
+    Examples
+    --------
+    Pitching the nose down (z3 > 0) compresses the front and extends the rear by l z3:
+
+    >>> u = np.zeros(8); u[2] = 0.01
+    >>> (suspension_rows() @ u).round(6).tolist()
+    [-0.008367, -0.008367, 0.005666, 0.005666]
+    """
+    _check_params(params)
+    return _links(params)[0][1:]
+
+
+def structure_matrices(params=BAJA):
+    """Damping and stiffness matrices of the car without its tires, each shape (8, 8).
+
+    The seat cushion and the four suspensions only (k1..k5, c1..c5): ``matrices``
+    adds diag(k6..k9) and diag(c6..c9) on the wheel DoF z5..z8. A model whose tires can
+    leave the road (:mod:`bajanb.wheelhop`) adds the tire forces itself.
+
+    Parameters
+    ----------
+    params : FullCarParameters, optional
+        The car (default Table 2's).
+
+    Returns
+    -------
+    C : ndarray, shape (8, 8)
+        Damping matrix without tires in N s/m (N m s/rad for the rotations).
+    K : ndarray, shape (8, 8)
+        Stiffness matrix without tires in N/m (N m/rad for the rotations).
+
+    Examples
+    --------
+    >>> C0, K0 = structure_matrices()
+    >>> M, C, K = matrices()
+    >>> bool(np.allclose(K - K0, np.diag([0, 0, 0, 0, 39372, 39372, 47820, 47820])))
+    True
+    """
+    _check_params(params)
+    rows, stiffness, damping = _links(params)
+    return rows.T @ (damping[:, None] * rows), rows.T @ (stiffness[:, None] * rows)
+
+
 def matrices(params=BAJA):
     """Mass, damping and stiffness matrices of Eq. 7.
 
@@ -209,10 +270,7 @@ def matrices(params=BAJA):
     >>> float(np.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True)[0]) / (2 * np.pi)).__round__(4)
     1.7452
     """
-    _check_params(params)
-    rows, stiffness, damping = _links(params)
-    K = rows.T @ (stiffness[:, None] * rows)
-    C = rows.T @ (damping[:, None] * rows)
+    C, K = structure_matrices(params)
     K[4:, 4:] += np.diag(tire_stiffness(params))
     C[4:, 4:] += np.diag(tire_damping(params))
     p = params
@@ -331,8 +389,7 @@ def suspension_travel(params, u):
     u = np.asarray(u, dtype=float)
     if u.ndim != 2 or u.shape[1] != 8:
         raise ValueError(f"u must have shape (T, 8), got {u.shape}")
-    rows, _, _ = _links(params)
-    return u @ rows[1:].T
+    return u @ suspension_rows(params).T
 
 
 def tire_forces(params, u, v, z, z_rate, gravity=GRAVITY):

@@ -12,10 +12,11 @@ from .fullcar import (
     DOF_NAMES,
     WHEEL_NAMES,
     FullCarParameters,
-    _links,
     matrices,
     road_forces,
     static_wheel_loads,
+    structure_matrices,
+    suspension_rows,
     suspension_travel,
     tire_damping,
     tire_forces,
@@ -177,23 +178,19 @@ def simulate(
         u, v, a = newmark(M, C, K, road_forces(params, z, z_rate), profile.dt, method=method)
         force = tire_forces(params, u, v, z, z_rate)
     else:
-        kt, ct = tire_stiffness(params), tire_damping(params)
-        wheels = np.arange(4, 8)
-        structure_K, structure_C = K.copy(), C.copy()
-        structure_K[wheels, wheels] -= kt
-        structure_C[wheels, wheels] -= ct
+        structure_C, structure_K = structure_matrices(params)
         u, v, a, force = newmark_contact(
             M,
             structure_C,
             structure_K,
             profile.dt,
-            wheels,
-            kt,
-            ct,
+            np.arange(4, 8),
+            tire_stiffness(params),
+            tire_damping(params),
             static_wheel_loads(params),
             z,
             z_rate,
-            stop_rows=_links(params)[0][1:],
+            stop_rows=suspension_rows(params),
             stops=bump_stops,
             method=method,
         )

@@ -19,9 +19,9 @@ from .fullcar import (
     BAJA,
     GRAVITY,
     FullCarParameters,
-    _links,
     matrices,
     static_wheel_loads,
+    suspension_rows,
     tire_damping,
     tire_stiffness,
 )
@@ -192,8 +192,7 @@ def spectral_response(
     weighted = None
     if curve is not None:
         weighted = _integrate(acceleration * np.abs(weighting_response(f, curve))[:, None] ** 2, f)
-    rows = _links(params)[0][1:]  # suspension stretch rows, (4, 8)
-    travel = rows @ H  # (F, 4, 4)
+    travel = suspension_rows(params) @ H  # (F, 4, 4)
     travel_psd = np.real(np.einsum("fij,fjk,fik->fi", travel, S, np.conj(travel)))
     tires = tire_stiffness(params) + 1j * 2 * np.pi * f[:, None] * tire_damping(params)
     tire_transfer = tires[:, :, None] * (np.eye(4) - H[:, WHEEL_DOF, :])  # F_tire per input

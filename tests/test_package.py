@@ -33,3 +33,9 @@ def test_renamed_modules_hold_their_functions():
     assert bajanb.simulation.SimulationResult is bajanb.SimulationResult
     assert bajanb.wheelhop.BumpStops is bajanb.BumpStops
     assert issubclass(bajanb.ConvergenceError, RuntimeError)
+
+
+def test_only_fullcar_reads_its_private_link_table():
+    for path in PACKAGE.glob("*.py"):
+        if path.stem != "fullcar":
+            assert "_links" not in path.read_text(), f"{path.name} calls fullcar._links"
