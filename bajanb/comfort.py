@@ -8,7 +8,10 @@ with its time dependence (Annex B). Accelerations in m/s^2, times in s.
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -162,22 +165,64 @@ def weighting_filter(fs, curve="Wk", tolerance=0.005):
     Returns
     -------
     DigitalWeighting
+        The design. Designs are cached per (fs, curve, tolerance); each call returns
+        fresh copies of the cached arrays.
+
+    Warns
+    -----
+    RuntimeWarning
+        When even L = 64 leaves the magnitude error above `tolerance`; the design
+        with L = 64 is returned.
+
+    Examples
+    --------
+    At 1 kHz the Wk filter runs at 2 kHz or more; a second call returns the same
+    (cached) design:
+
+    >>> design, again = weighting_filter(1000.0, "Wk"), weighting_filter(1000.0, "Wk")
+    >>> design.factor >= 2, bool(np.array_equal(design.sos, again.sos))
+    (True, True)
     """
     fs = _positive("fs", fs)
     _check_curve(curve)
+    tolerance = _positive("tolerance", tolerance)
+    cached, error = _design(fs, curve, tolerance)
+    # copies, so that a caller who edits its design cannot change the cached one
+    design = dataclasses.replace(
+        cached, sos=cached.sos.copy(), interpolator=cached.interpolator.copy()
+    )
+    if error >= tolerance:
+        warnings.warn(
+            f"weighting_filter: no oversampling factor up to {OVERSAMPLING_FACTORS[-1]} keeps "
+            f"the {curve} magnitude error below tolerance={tolerance:g} up to fs/4 at "
+            f"fs={fs:g} Hz (it is {error:.3g} with L={design.factor})",
+            RuntimeWarning,
+            stacklevel=2,
+        )
+    return design
+
+
+OVERSAMPLING_FACTORS = (1, 2, 4, 8, 16, 32, 64)
+"""The oversampling factors L that :func:`weighting_filter` tries, in order."""
+
+
+@functools.lru_cache(maxsize=64)
+def _design(fs, curve, tolerance):
+    """The design for (fs, curve, tolerance) and its IIR magnitude error; cached."""
     f = np.geomspace(min(0.01, fs / 400), fs / 4, 800)
     analog = np.abs(weighting_response(f, curve))
-    for factor in (1, 2, 4, 8, 16, 32, 64):
+    for factor in OVERSAMPLING_FACTORS:
         sos = _bilinear_sos(curve, fs * factor)
         _, digital = scipy.signal.sosfreqz(sos, worN=f, fs=fs * factor)
-        if np.max(np.abs(np.abs(digital) / analog - 1)) < tolerance:
+        error = float(np.max(np.abs(np.abs(digital) / analog - 1)))
+        if error < tolerance:
             break
     half = 8  # interpolator half-length in input samples
     interpolator = np.array([])
     if factor > 1:
         taps = 2 * half * factor + 1
         interpolator = scipy.signal.firwin(taps, 1.0 / factor, window=("kaiser", 10.0)) * factor
-    return DigitalWeighting(float(fs), factor, sos, interpolator, curve)
+    return DigitalWeighting(float(fs), factor, sos, interpolator, curve), error
 
 
 def digital_response(f, weighting):
@@ -221,15 +266,18 @@ def weight(acceleration, fs, curve="Wk"):
 
     Parameters
     ----------
-    acceleration : array_like, shape (T,)
-        Acceleration in m/s^2 sampled at `fs`.
+    acceleration : array_like, shape (T,) or (T, n)
+        Acceleration in m/s^2 sampled at `fs`; a 2-D array holds n signals as
+        columns and is weighted along axis 0 (time).
     fs : float
         Sampling rate in Hz.
     curve : {"Wk", "Wd", "Wf"}, optional
+        The weighting of ISO 2631-1, Table 3 (Wk vertical, Wd horizontal, Wf
+        motion sickness).
 
     Returns
     -------
-    ndarray, shape (T,)
+    ndarray, shape (T,) or (T, n)
         Weighted acceleration a_w(t) in m/s^2, time-aligned with the input (the
         interpolator's delay is removed; the IIR is causal).
 
@@ -242,15 +290,24 @@ def weight(acceleration, fs, curve="Wk"):
     >>> a_w = weight(np.sin(2 * np.pi * 8 * t), fs)
     >>> round(float(np.sqrt(2) * rms(a_w[10000:])), 3)
     1.036
+
+    Columns of a 2-D array are weighted one by one:
+
+    >>> both = weight(np.column_stack([np.sin(2 * np.pi * 8 * t), np.cos(2 * np.pi * 3 * t)]), fs)
+    >>> bool(np.array_equal(both[:, 0], a_w))
+    True
     """
-    x = _signal("acceleration", acceleration)
+    x = np.asarray(acceleration, dtype=float)
+    if x.ndim not in (1, 2):
+        raise ValueError(f"acceleration must be 1-D (T,) or 2-D (T, n), got shape {x.shape}")
+    _signal("acceleration", x[:, 0] if x.ndim == 2 and x.shape[1] == 1 else x.reshape(-1))
     design = weighting_filter(fs, curve)
     if design.factor == 1:
-        return scipy.signal.sosfilt(design.sos, x)
+        return scipy.signal.sosfilt(design.sos, x, axis=0)
     lead = (design.interpolator.size - 1) // 2
-    upsampled = scipy.signal.upfirdn(design.interpolator, x, up=design.factor)
-    upsampled = upsampled[lead : lead + x.size * design.factor]
-    return scipy.signal.sosfilt(design.sos, upsampled)[:: design.factor]
+    upsampled = scipy.signal.upfirdn(design.interpolator, x, up=design.factor, axis=0)
+    upsampled = upsampled[lead : lead + x.shape[0] * design.factor]
+    return scipy.signal.sosfilt(design.sos, upsampled, axis=0)[:: design.factor]
 
 
 @dataclass(frozen=True)

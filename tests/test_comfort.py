@@ -128,7 +128,8 @@ def test_exposure_time_dependence():
         (lambda: weight(np.ones(10), 0.0), "fs"),
         (lambda: weight(np.ones(10), -5.0), "fs"),
         (lambda: weight(np.array([]), 100.0), "acceleration"),
-        (lambda: weight(np.ones((10, 2)), 100.0), "acceleration must be 1-D"),
+        (lambda: weight(np.ones((10, 2, 2)), 100.0), "acceleration must be 1-D"),
+        (lambda: weight(np.ones((0, 2)), 100.0), "acceleration"),
         (lambda: weight(np.r_[1.0, np.nan], 100.0), "acceleration must be finite"),
         (lambda: rms([]), "x must have"),
         (lambda: vdv(np.ones(3), fs=float("nan")), "fs"),
@@ -143,3 +144,23 @@ def test_exposure_time_dependence():
 def test_bad_input(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_weight_works_along_axis_0_of_a_2d_array():
+    rng = np.random.default_rng(3)
+    signals = rng.standard_normal((3000, 3))
+    together = weight(signals, 500.0, "Wd")
+    for column in range(3):
+        np.testing.assert_array_equal(together[:, column], weight(signals[:, column], 500.0, "Wd"))
+
+
+def test_weighting_filter_warns_when_no_factor_meets_the_tolerance():
+    with pytest.warns(RuntimeWarning, match="tolerance"):
+        design = weighting_filter(1000.0, "Wk", tolerance=1e-9)
+    assert design.factor == 64
+
+
+def test_weighting_filter_is_cached_but_returns_copies():
+    reference = weighting_filter(800.0, "Wk").sos.copy()
+    weighting_filter(800.0, "Wk").sos[:] = 0.0  # a caller spoils its own copy
+    np.testing.assert_array_equal(weighting_filter(800.0, "Wk").sos, reference)
