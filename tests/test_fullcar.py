@@ -5,7 +5,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from bajanb import BAJA, FullCarParameters, matrices, modal_analysis, road_forces
+from bajanb import BAJA, matrices, modal_analysis, road_forces
 from bajanb.fullcar import GRAVITY, static_wheel_loads
 
 TABLE_4 = np.array([1.7452, 3.2094, 3.3004, 3.6689, 11.9282, 11.9953, 14.2103, 14.2121])
@@ -160,4 +160,11 @@ def test_bad_road_forces_input():
         road_forces(BAJA, np.zeros((3, 4)), np.full((3, 4), np.nan))
     with pytest.raises(TypeError, match="params"):
         matrices("BAJA")
-    assert FullCarParameters() == BAJA
+
+
+def test_parameters_are_frozen_and_wheelbase_is_derived():
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        BAJA.seat_mass = 90.0
+    assert BAJA.wheelbase == pytest.approx(0.8367 + 0.5666, abs=1e-12)  # l_f + l_r, Table 2
+    longer = dataclasses.replace(BAJA, rear_axle_distance=0.7)
+    assert longer.wheelbase == pytest.approx(0.8367 + 0.7, abs=1e-12)

@@ -3,9 +3,8 @@
 import numpy as np
 import pytest
 
-from bajanb import BAJA, free_vibration, matrices, newmark, newmark_textbook, road_forces
+from bajanb import free_vibration, matrices, newmark, newmark_textbook
 from bajanb.integration import newmark_recurrence
-from bajanb.road import road_profile, wheel_inputs
 
 CHAIN_M = np.diag([2.0, 1.5, 1.0, 0.5])
 CHAIN_K = 10.0 * np.array(
@@ -18,20 +17,14 @@ CHAIN_K = 10.0 * np.array(
 )
 
 
-def baja_case(duration=20.0, dt=1e-3):
-    profile = road_profile("H", 10.0, duration, dt, seed=0)
-    z, z_rate = wheel_inputs(profile, BAJA.wheelbase)
-    M, C, K = matrices()
-    return M, C, K, road_forces(BAJA, z, z_rate)
-
-
 def relative_error(x, reference):
     return np.abs(x - reference).max(axis=0) / np.abs(reference).max(axis=0)
 
 
 @pytest.mark.parametrize("beta", [1 / 4, 1 / 6])
-def test_fast_path_equals_textbook_loop_on_the_baja_car(beta):
-    M, C, K, F = baja_case()
+def test_fast_path_equals_textbook_loop_on_the_baja_car(beta, class_h):
+    case = class_h()
+    M, C, K, F = case.M, case.C, case.K, case.F
     u0 = np.linspace(-0.01, 0.01, 8)
     v0 = np.linspace(0.1, -0.1, 8)
     fast = newmark(M, C, K, F, 1e-3, u0, v0, beta=beta)
@@ -40,15 +33,17 @@ def test_fast_path_equals_textbook_loop_on_the_baja_car(beta):
         assert relative_error(x, reference).max() < 1e-9
 
 
-def test_fast_path_with_gamma_above_one_half():
-    M, C, K, F = baja_case(duration=2.0)
+def test_fast_path_with_gamma_above_one_half(class_h):
+    case = class_h(duration=2.0)
+    M, C, K, F = case.M, case.C, case.K, case.F
     fast = newmark(M, C, K, F, 1e-3, beta=0.3025, gamma=0.6)
     slow = newmark(M, C, K, F, 1e-3, beta=0.3025, gamma=0.6, method="textbook")
     assert relative_error(fast[0], slow[0]).max() < 1e-9
 
 
-def test_initial_acceleration_from_equilibrium_and_equilibrium_every_step():
-    M, C, K, F = baja_case(duration=1.0)
+def test_initial_acceleration_from_equilibrium_and_equilibrium_every_step(class_h):
+    case = class_h(duration=1.0)
+    M, C, K, F = case.M, case.C, case.K, case.F
     u0 = np.full(8, 0.002)
     u, v, a = newmark(M, C, K, F, 1e-3, u0=u0)
     assert np.allclose(a[0], np.linalg.solve(M, F[0] - K @ u0))
@@ -153,8 +148,9 @@ def test_dt_type():
         newmark(M2, C2, K2, np.zeros((10, 2)), "0.01")
 
 
-def test_fast_path_does_not_depend_on_block_size():
-    M, C, K, F = baja_case(duration=3.0)
+def test_fast_path_does_not_depend_on_block_size(class_h):
+    case = class_h(duration=3.0)
+    M, C, K, F = case.M, case.C, case.K, case.F
     reference = newmark(M, C, K, F, 1e-3)[0]
     for block in (1, 7, 1000, 10**6):
         assert np.abs(newmark(M, C, K, F, 1e-3, block=block)[0] - reference).max() < 1e-12

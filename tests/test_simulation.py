@@ -5,11 +5,10 @@ import dataclasses
 import numpy as np
 import pytest
 
-import bajanb
 from bajanb import BAJA, DOF_NAMES, dof_index, simulate
 from bajanb.fullcar import matrices, road_forces
 from bajanb.integration import newmark
-from bajanb.road import road_profile, wheel_inputs
+from bajanb.road import wheel_inputs
 
 
 def test_result_shapes_and_dof_by_name():
@@ -27,12 +26,10 @@ def test_result_shapes_and_dof_by_name():
         r.dof("driver")
 
 
-def test_simulate_is_the_paper_routine():
+def test_simulate_is_the_paper_routine(class_h):
     r = simulate("H", speed=10.0, duration=3.0, dt=1e-3, seed=0)
-    profile = road_profile("H", 10.0, 3.0, 1e-3, seed=0)
-    z, z_rate = wheel_inputs(profile, BAJA.wheelbase)
-    M, C, K = matrices()
-    u, v, a = newmark(M, C, K, road_forces(BAJA, z, z_rate), 1e-3, method="textbook")
+    case = class_h(3.0)
+    u, v, a = newmark(case.M, case.C, case.K, case.F, 1e-3, method="textbook")
     assert np.abs(r.u - u).max() < 1e-9 * np.abs(u).max()
     assert np.abs(r.a - a).max() < 1e-9 * np.abs(a).max()
 
@@ -69,7 +66,7 @@ def test_bad_input():
         simulate(speed=-1.0)
 
 
-def test_public_names_are_exported():
-    for name in bajanb.__all__:
-        assert hasattr(bajanb, name), name
-    assert dataclasses.is_dataclass(bajanb.SimulationResult)
+def test_result_is_frozen():
+    r = simulate("C", speed=5.0, duration=1.0)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        r.u = None

@@ -249,4 +249,3 @@ def test_bad_input():
             np.zeros((5, 2)),
             np.zeros((5, 2)),
         )
-    assert BAJA.wheelbase > 0
