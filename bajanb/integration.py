@@ -97,9 +97,46 @@ def _effective_solver(M, C, K, dt, beta, gamma):
 
 
 def newmark_textbook(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5):
-    """Newmark integration, one step at a time, as in the textbook.
+    """Newmark integration of M a + C v + K u = F, one step at a time, as in the textbook.
 
-    Same arguments and result as :func:`newmark`; O(T n^2) with a Python loop.
+    The algorithm of Rao, *Mechanical Vibrations*, Sec. 11.7 (Newmark's beta method) that
+    the paper uses for Eq. 7. With the effective stiffness
+    K_eff = K + M / (beta dt^2) + gamma C / (beta dt), factored once, each step solves
+    K_eff u[j+1] = F_eff[j+1] for the displacement and then updates acceleration and
+    velocity from Newmark's two finite-difference relations. The loop below reads as
+    the textbook prints it; :func:`newmark` returns the same numbers faster.
+
+    Parameters
+    ----------
+    M : ndarray, shape (n, n)
+        Mass matrix, symmetric positive definite (kg; kg m^2 for rotations).
+    C : ndarray, shape (n, n)
+        Damping matrix, symmetric (N s/m; N m s/rad).
+    K : ndarray, shape (n, n)
+        Stiffness matrix, symmetric positive semi-definite (N/m; N m/rad).
+    F : ndarray, shape (T, n)
+        Load at each of the T time steps t_j = j dt (N; N m), DoF in the order of M.
+    dt : float
+        Time step in s.
+    u0, v0 : ndarray, shape (n,), optional
+        Initial displacement (m; rad) and velocity (m/s; rad/s); zero by default. The
+        initial acceleration follows from equilibrium, a0 = M^-1 (F[0] - C v0 - K u0).
+    beta, gamma : float, optional
+        Newmark's parameters: beta = 1/4, gamma = 1/2 (average acceleration,
+        unconditionally stable, the default) or beta = 1/6 (linear acceleration, stable
+        for dt below 2 sqrt(3) / omega_max).
+
+    Returns
+    -------
+    u, v, a : ndarray, shape (T, n)
+        Displacement, velocity and acceleration at each step, in the units of `u0`.
+
+    References
+    ----------
+    .. [1] N. M. Newmark, "A method of computation for structural dynamics",
+       J. Eng. Mech. Div. ASCE 85 (EM3), 67-94, 1959.
+    .. [2] S. S. Rao, *Mechanical Vibrations*, 5th ed., Prentice Hall, 2004, Sec. 11.7.
+    .. [3] The paper, Section 2.2 and Table 3 (its validation on a 4-DoF system).
 
     Examples
     --------
@@ -111,17 +148,22 @@ def newmark_textbook(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5):
     1.0
     """
     M, C, K, F, dt, u0, v0 = _check_system(M, C, K, F, dt, u0, v0, beta, gamma)
-    steps = F.shape[0]
-    u = np.zeros((steps, M.shape[0]))
-    v = np.zeros_like(u)
-    a = np.zeros_like(u)
+    u, v, a = (np.zeros(F.shape) for _ in range(3))
     u[0], v[0] = u0, v0
     a[0] = np.linalg.solve(M, F[0] - C @ v0 - K @ u0)  # equilibrium at t = 0
-    solve_effective = _effective_solver(M, C, K, dt, beta, gamma)
-    for j in range(steps - 1):
-        u[j + 1], v[j + 1], a[j + 1] = newmark_step(
-            u[j], v[j], a[j], F[j + 1], M, C, solve_effective, dt, beta, gamma
+    # integration constants and the effective stiffness, factored once
+    a0, a1, a2, a3 = 1 / (beta * dt**2), gamma / (beta * dt), 1 / (beta * dt), 1 / (2 * beta) - 1
+    a4, a5 = gamma / beta - 1, dt / 2 * (gamma / beta - 2)
+    factor = scipy.linalg.cho_factor(K + a0 * M + a1 * C)
+    for j in range(F.shape[0] - 1):
+        effective_force = (
+            F[j + 1]
+            + M @ (a0 * u[j] + a2 * v[j] + a3 * a[j])
+            + C @ (a1 * u[j] + a4 * v[j] + a5 * a[j])
         )
+        u[j + 1] = scipy.linalg.cho_solve(factor, effective_force)
+        a[j + 1] = a0 * (u[j + 1] - u[j]) - a2 * v[j] - a3 * a[j]
+        v[j + 1] = v[j] + dt * ((1 - gamma) * a[j] + gamma * a[j + 1])
     return u, v, a
 
 
