@@ -4,6 +4,14 @@ Frequency weightings (Annex A, as realised in ISO 8041), the basic and
 additional evaluation methods (clause 6: r.m.s., running r.m.s., MTVV, VDV,
 crest factor), comfort reactions (Annex C) and the health guidance caution zone
 with its time dependence (Annex B). Accelerations in m/s^2, times in s.
+
+References
+----------
+.. [1] ISO 2631-1:1997, Mechanical vibration and shock - Evaluation of human exposure
+   to whole-body vibration - Part 1: General requirements (clauses 6 and 7, Annexes A-C).
+.. [2] ISO 8041:2005, Human response to vibration - Measuring instrumentation (the
+   realisation of the weighting filters).
+.. [3] The paper, Section 4: comfort per ISO 2631 left as future work.
 """
 
 from __future__ import annotations
@@ -230,6 +238,19 @@ def digital_response(f, weighting):
 
     Includes the interpolator's (linear-phase, aligned) response, so it is what
     :func:`weight` does to a sinusoid of frequency f below fs/2.
+
+    Parameters
+    ----------
+    f : array_like, shape (F,)
+        Frequencies in Hz, below fs / 2.
+    weighting : DigitalWeighting
+        A design from :func:`weighting_filter`.
+
+    Returns
+    -------
+    ndarray of complex, shape (F,)
+        The digital chain's response (dimensionless), to compare with
+        :func:`weighting_response`.
     """
     f = np.asarray(f, dtype=float)
     rate = weighting.fs * weighting.factor
@@ -327,7 +348,18 @@ class WeightingState:
 
 
 def weighting_state(design):
-    """The rest state of a :class:`DigitalWeighting` for :func:`weight_chunk`."""
+    """The rest state of a :class:`DigitalWeighting` for :func:`weight_chunk`.
+
+    Parameters
+    ----------
+    design : DigitalWeighting
+        A design from :func:`weighting_filter`.
+
+    Returns
+    -------
+    WeightingState
+        Zero history and zero filter state: the signal is taken as 0 before its start.
+    """
     taps = design.interpolator.size
     history = np.zeros((taps - 1) // design.factor if taps else 0)
     return WeightingState(history, np.zeros((design.sos.shape[0], 2)))
@@ -381,6 +413,16 @@ def weight_chunk(x, design, state):
 def rms(x):
     """Root mean square, the basic evaluation of ISO 2631-1 6.1 (Eq. 1).
 
+    Parameters
+    ----------
+    x : array_like, shape (T,)
+        Signal, usually a weighted acceleration in m/s^2.
+
+    Returns
+    -------
+    float
+        The r.m.s. value in the unit of `x`.
+
     Examples
     --------
     >>> rms([3.0, -3.0, 3.0, -3.0])
@@ -429,6 +471,20 @@ def running_rms(x, fs, window=1.0):
 def mtvv(x, fs, window=1.0):
     """Maximum transient vibration value: the largest running r.m.s. (ISO 2631-1 6.3.1, Eq. 3).
 
+    Parameters
+    ----------
+    x : array_like, shape (T,)
+        Weighted acceleration in m/s^2.
+    fs : float
+        Sampling rate in Hz.
+    window : float, optional
+        Integration time tau of the running r.m.s. in s (1 s recommended).
+
+    Returns
+    -------
+    float
+        MTVV in m/s^2.
+
     Examples
     --------
     >>> mtvv(np.r_[np.zeros(4), 2.0 * np.ones(4)], fs=4.0)
@@ -439,6 +495,18 @@ def mtvv(x, fs, window=1.0):
 
 def vdv(x, fs):
     """Vibration dose value, (integral of a_w^4 dt)^(1/4), in m/s^1.75 (ISO 2631-1 6.3.2, Eq. 4).
+
+    Parameters
+    ----------
+    x : array_like, shape (T,)
+        Weighted acceleration in m/s^2.
+    fs : float
+        Sampling rate in Hz.
+
+    Returns
+    -------
+    float
+        VDV in m/s^1.75.
 
     Examples
     --------
@@ -455,6 +523,16 @@ def vdv(x, fs):
 def crest_factor(x):
     """Peak over r.m.s. of a weighted signal (ISO 2631-1 6.2.1); above 9 the r.m.s. method
     alone may underestimate the effects and MTVV or VDV should be reported.
+
+    Parameters
+    ----------
+    x : array_like, shape (T,)
+        Weighted acceleration in m/s^2.
+
+    Returns
+    -------
+    float
+        Peak |x| over r.m.s., dimensionless.
 
     Examples
     --------
@@ -532,6 +610,20 @@ def equivalent_rms(a_w, duration, reference_duration=8 * 3600.0, rule="B.1"):
 def exposure_vdv(vdv_measured, measured_duration, exposure_duration):
     """VDV of a whole exposure from a shorter stationary sample: VDV (T/t)^(1/4) (6.3.2).
 
+    Parameters
+    ----------
+    vdv_measured : float
+        VDV of the sample in m/s^1.75.
+    measured_duration : float
+        Duration t of the sample in s.
+    exposure_duration : float
+        Duration T of the whole exposure in s.
+
+    Returns
+    -------
+    float
+        Estimated VDV of the exposure in m/s^1.75.
+
     Examples
     --------
     >>> round(exposure_vdv(2.0, 60.0, 16 * 60.0), 6)  # 16 times longer: twice the VDV
@@ -548,6 +640,16 @@ def health_guidance(a_w=None, duration=None, vdv_value=None):
     Give `a_w` (weighted r.m.s. over the exposure, m/s^2) with `duration` (s), or the
     exposure's `vdv_value` (m/s^1.75). The r.m.s. zone at 8 h is scaled to `duration`
     by Eq. B.1; the VDV zone needs no scaling (a dose already contains time).
+
+    Parameters
+    ----------
+    a_w : float, optional
+        Frequency-weighted r.m.s. acceleration over the exposure in m/s^2 (Wk for
+        the vertical axis of a seated person).
+    duration : float, optional
+        Daily exposure duration in s; needed with `a_w`.
+    vdv_value : float, optional
+        Vibration dose value of the whole exposure in m/s^1.75.
 
     Returns
     -------

@@ -25,6 +25,15 @@ lowers the left side and raises the right.
 Every spring and damper is a link between two points, so K = sum k r r^T and
 C = sum c r r^T over the links, with r the row that maps the DoF vector to the
 link's stretch.
+
+References
+----------
+.. [1] G. G. Fossati, L. F. F. Miguel, W. J. P. Casas, Optimization and Engineering 20
+   (2018) 151-177: the full-car matrices.
+.. [2] S. S. Rao, *Mechanical Vibrations*, 5th ed., 2004, Ch. 6 (multi-DoF equations
+   of motion).
+.. [P] "Dynamic analysis of Baja-type vehicle subjected to excitation by irregular road
+   profile", Section 2.2, Eq. 7, Tables 1 and 2.
 """
 
 from __future__ import annotations
@@ -169,13 +178,45 @@ def _links(params):
 
 
 def tire_stiffness(params=BAJA):
-    """Tire stiffnesses k6..k9 of FR, FL, RL, RR in N/m, shape (4,)."""
+    """Tire stiffnesses k6..k9 of FR, FL, RL, RR (Table 2).
+
+    Parameters
+    ----------
+    params : FullCarParameters, optional
+        The car (default Table 2's).
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        FR, FL, RL, RR in N/m.
+
+    Examples
+    --------
+    >>> tire_stiffness().tolist()
+    [39372.0, 39372.0, 47820.0, 47820.0]
+    """
     _check_params(params)
     return np.array([params.front_tire_stiffness] * 2 + [params.rear_tire_stiffness] * 2)
 
 
 def tire_damping(params=BAJA):
-    """Tire damping c6..c9 of FR, FL, RL, RR in N s/m, shape (4,)."""
+    """Tire damping c6..c9 of FR, FL, RL, RR (Table 2).
+
+    Parameters
+    ----------
+    params : FullCarParameters, optional
+        The car (default Table 2's).
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        FR, FL, RL, RR in N s/m.
+
+    Examples
+    --------
+    >>> tire_damping().tolist()
+    [150.0, 150.0, 150.0, 150.0]
+    """
     _check_params(params)
     return np.array([params.front_tire_damping] * 2 + [params.rear_tire_damping] * 2)
 

@@ -9,6 +9,13 @@ Two implementations that return the same numbers:
   x[j+1] = A x[j] + B0 F[j] + B1 F[j+1]. Diagonalising A turns the 2n coupled
   recurrences into 2n scalar ones y[j+1] = lambda y[j] + h[j+1], each run by
   ``scipy.signal.lfilter`` as a first-order filter. No approximation is made.
+
+References
+----------
+.. [1] N. M. Newmark, J. Eng. Mech. Div. ASCE 85 (EM3), 67-94, 1959.
+.. [2] S. S. Rao, *Mechanical Vibrations*, 5th ed., 2004, Sec. 11.7.
+.. [P] "Dynamic analysis of Baja-type vehicle subjected to excitation by irregular road
+   profile", Section 2.2 and Table 3.
 """
 
 from __future__ import annotations
@@ -240,6 +247,16 @@ class ModalRecurrence(NamedTuple):
 
 def modal_recurrence(M, C, K, dt, beta=0.25, gamma=0.5):
     """Diagonalise the Newmark step of :func:`newmark_recurrence`.
+
+    Parameters
+    ----------
+    M, C, K : ndarray, shape (n, n)
+        Mass, damping and stiffness matrices (kg, N s/m, N/m; rotations in kg m^2,
+        N m s/rad, N m/rad).
+    dt : float
+        Time step in s.
+    beta, gamma : float, optional
+        Newmark's parameters (average acceleration by default).
 
     Returns
     -------

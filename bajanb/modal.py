@@ -1,5 +1,13 @@
 """Modal analysis: undamped natural frequencies and mode shapes (Tables 4 and 5), and the
-damped modes of the state-space form (damping ratios, overdamped wheel modes)."""
+damped modes of the state-space form (damping ratios, overdamped wheel modes).
+
+References
+----------
+.. [1] S. S. Rao, *Mechanical Vibrations*, 5th ed., 2004, Secs. 6.10-6.16 (the
+   eigenvalue problem, modal analysis, complex eigenvalues of damped systems).
+.. [P] "Dynamic analysis of Baja-type vehicle subjected to excitation by irregular road
+   profile", Section 3.2, Tables 4 and 5.
+"""
 
 from __future__ import annotations
 

@@ -5,6 +5,15 @@ Spatial frequency ``n`` is in cycles/m, temporal frequency ``f`` in Hz;
 they are related by ``f = n * speed``.
 
 Every public function here needs only numpy.
+
+References
+----------
+.. [1] ISO 8608:1995, Mechanical vibration - Road surface profiles - Reporting of
+   measured data (Clause 5 and Annex B: the classes, n0 = 0.1 cycles/m, w = 2).
+.. [2] D. Sekulic et al., Applied Mathematical Modelling 37 (2013) 8629-8644: Eqs. 1, 4
+   and 5 of the paper (the temporal PSD and the sum of cosines).
+.. [P] "Dynamic analysis of Baja-type vehicle subjected to excitation by irregular road
+   profile", Section 2.1, Eqs. 1 to 6.
 """
 
 from __future__ import annotations
@@ -420,6 +429,30 @@ def road_profile_sum_of_cosines(
 
     Costs O(N K) for N samples and K lines. Same arguments and result as
     :func:`road_profile`.
+
+    Parameters
+    ----------
+    road_class : str or float
+        ISO 8608 class "A".."H" or Gd(n0) in m^3.
+    speed : float
+        Vehicle speed in m/s.
+    duration : float
+        Length of the record in s.
+    dt : float
+        Time step in s.
+    seed : int or None, optional
+        Seed of the random phases psi_k, phi_k.
+    band : (float, float), optional
+        Spatial frequency band in cycles/m.
+    cutoff : float, optional
+        Coherence cut-off v_l of Eq. 3 in cycles/m.
+    eq5 : {"corrected", "printed"}, optional
+        The left track's Eq. 5 (see :func:`road_profile`).
+
+    Returns
+    -------
+    RoadProfile
+        As :func:`road_profile` returns it.
 
     Examples
     --------

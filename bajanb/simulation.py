@@ -43,6 +43,16 @@ def dof_index(name):
 
     Also accepts "z1".."z8" and the wheel abbreviations "FR", "FL", "RL", "RR".
 
+    Parameters
+    ----------
+    name : str
+        A name of ``DOF_NAMES``, "z1".."z8" (Table 1) or "FR", "FL", "RL", "RR".
+
+    Returns
+    -------
+    int
+        Column 0..7 in the DoF order of :func:`bajanb.fullcar.matrices`.
+
     Examples
     --------
     >>> dof_index("seat"), dof_index("FL"), dof_index("z8")

@@ -5,6 +5,14 @@ without any time simulation: S_u(f) = H(f) S_z(f) H(f)^H, with H the receptance
 from the four wheel inputs to the 8 DoF and S_z the 4x4 cross-spectral matrix of
 the wheel inputs. RMS values are square roots of band integrals of the diagonal.
 This is the stationary limit of what :func:`bajanb.simulation.simulate` computes.
+
+References
+----------
+.. [1] ISO 8608:1995 (the road PSD) and ISO 2631-1:1997, Annex A (the weightings).
+.. [2] T. D. Gillespie, *Fundamentals of Vehicle Dynamics*, SAE, 1992, Ch. 5 (ride:
+   response = transfer function squared times input PSD; wheelbase filtering).
+.. [P] "Dynamic analysis of Baja-type vehicle subjected to excitation by irregular road
+   profile", Sections 2.1 and 2.2 (the same road and car, in the frequency domain).
 """
 
 from __future__ import annotations
@@ -76,6 +84,21 @@ def wheel_input_spectrum(f, speed, road_class, wheelbase, cutoff=0.2, band=ISO_B
     the band and zero outside; the two tracks have the cross-spectrum sqrt(gamma) Gd
     (corrected Eq. 5: magnitude-squared coherence gamma(f), Eq. 3); each rear wheel
     is its front wheel delayed by T = wheelbase / speed, a factor exp(-i 2 pi f T).
+
+    Parameters
+    ----------
+    f : array_like, shape (F,)
+        Temporal frequencies in Hz.
+    speed : float
+        Vehicle speed in m/s.
+    road_class : str or float
+        ISO 8608 class "A".."H" or Gd(n0) in m^3.
+    wheelbase : float
+        Axle-to-axle distance l in m.
+    cutoff : float, optional
+        Coherence cut-off v_l of Eq. 3 in cycles/m.
+    band : (float, float), optional
+        Spatial frequency band in cycles/m.
 
     Returns
     -------
@@ -158,8 +181,7 @@ def spectral_response(
     curve : {"Wk", "Wd", "Wf"} or None, optional
         ISO 2631-1 weighting for ``weighted_acceleration_rms``.
     points : int, optional
-        Log-spaced frequencies over the road band (for Table 2's car the RMS values
-        change by under 1e-5 relative from 1000 to 16000 points).
+        Number of log-spaced frequencies over the road band.
     cutoff : float, optional
         Coherence cut-off in cycles/m (Eq. 3).
     band : (float, float), optional
@@ -168,6 +190,12 @@ def spectral_response(
     Returns
     -------
     SpectralResponse
+        PSDs and r.m.s. values of the 8 DoF, suspension travel and tire loads.
+
+    Notes
+    -----
+    For Table 2's car the r.m.s. values change by under 1e-5 relative from 1000 to
+    16000 points, so the default grid is converged for the course's purposes.
 
     Examples
     --------
@@ -217,6 +245,22 @@ def acceleration_rms(road_class, speed, params=BAJA, curve=None):
     Weighted by the ISO 2631-1 `curve` ("Wk", "Wd", "Wf") when given. See
     :func:`spectral_response` for the method and the other results.
 
+    Parameters
+    ----------
+    road_class : str or float
+        ISO 8608 class "A".."H" or Gd(n0) in m^3.
+    speed : float
+        Vehicle speed in m/s.
+    params : FullCarParameters, optional
+        The car (default Table 2's).
+    curve : {"Wk", "Wd", "Wf"} or None, optional
+        ISO 2631-1 weighting; None for the unweighted r.m.s.
+
+    Returns
+    -------
+    ndarray, shape (8,)
+        r.m.s. acceleration per DoF (Table 1 order) in m/s^2 (rad/s^2 for pitch and roll).
+
     Examples
     --------
     >>> a = acceleration_rms("H", 10.0)
@@ -232,6 +276,19 @@ def comfort_map(road_classes, speeds, params=BAJA, curve="Wk", dof=0):
 
     One frequency-domain solve per speed; classes follow by the sqrt(Gd(n0)) scaling
     of a linear model.
+
+    Parameters
+    ----------
+    road_classes : sequence of str or float
+        ISO 8608 classes "A".."H" or Gd(n0) values in m^3.
+    speeds : sequence of float
+        Vehicle speeds in m/s.
+    params : FullCarParameters, optional
+        The car (default Table 2's).
+    curve : {"Wk", "Wd", "Wf"} or None, optional
+        ISO 2631-1 weighting; None for the unweighted r.m.s.
+    dof : int, optional
+        Column 0..7 of the DoF (Table 1 order); 0 is the seat.
 
     Returns
     -------
