@@ -21,9 +21,14 @@ import functools
 import math
 import warnings
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 import scipy.signal
+from numpy.typing import ArrayLike
+
+Curve = Literal["Wk", "Wd", "Wf"]
+"""The weightings of ISO 2631-1 implemented here (Table 3 and Annex A)."""
 
 WEIGHTINGS = {
     "Wk": dict(f1=0.4, f2=100.0, f3=12.5, f4=12.5, q4=0.63, f5=2.37, q5=0.91, f6=3.35, q6=0.91),
@@ -81,7 +86,7 @@ def _sections(curve, omega=lambda w: w):
     return sections
 
 
-def weighting_response(f, curve="Wk"):
+def weighting_response(f: ArrayLike, curve: Curve = "Wk") -> np.ndarray:
     """Complex frequency response of an ISO 2631-1 weighting (Annex A, Eqs. A.1 to A.6).
 
     H(s) = Hh(s) Hl(s) Ht(s) Hs(s) at s = i 2 pi f, with Hh, Hl Butterworth band
@@ -150,7 +155,7 @@ def _bilinear_sos(curve, fs):
     return np.array(sos)
 
 
-def weighting_filter(fs, curve="Wk", tolerance=0.005):
+def weighting_filter(fs: float, curve: Curve = "Wk", tolerance: float = 0.005) -> DigitalWeighting:
     """Design the digital weighting used by :func:`weight`.
 
     How: each analog factor of Annex A goes through the bilinear transform with
@@ -233,7 +238,7 @@ def _design(fs, curve, tolerance):
     return DigitalWeighting(float(fs), factor, sos, interpolator, curve), error
 
 
-def digital_response(f, weighting):
+def digital_response(f: ArrayLike, weighting: DigitalWeighting) -> np.ndarray:
     """Frequency response of a :class:`DigitalWeighting` at f (Hz), complex.
 
     Includes the interpolator's (linear-phase, aligned) response, so it is what
@@ -282,7 +287,7 @@ def _positive(name, value):
     return value
 
 
-def weight(acceleration, fs, curve="Wk"):
+def weight(acceleration: ArrayLike, fs: float, curve: Curve = "Wk") -> np.ndarray:
     """Frequency-weight an acceleration signal (ISO 2631-1, 6.4 and Annex A).
 
     Parameters
@@ -347,7 +352,7 @@ class WeightingState:
     zi: np.ndarray
 
 
-def weighting_state(design):
+def weighting_state(design: DigitalWeighting) -> WeightingState:
     """The rest state of a :class:`DigitalWeighting` for :func:`weight_chunk`.
 
     Parameters
@@ -365,7 +370,9 @@ def weighting_state(design):
     return WeightingState(history, np.zeros((design.sos.shape[0], 2)))
 
 
-def weight_chunk(x, design, state):
+def weight_chunk(
+    x: ArrayLike, design: DigitalWeighting, state: WeightingState
+) -> tuple[np.ndarray, WeightingState]:
     """Causal, chunked frequency weighting: the streaming form of :func:`weight`.
 
     The same filter as :func:`weight`, run causally: the output lags the input by
@@ -410,7 +417,7 @@ def weight_chunk(x, design, state):
     return high[:: design.factor], WeightingState(history, zi)
 
 
-def rms(x):
+def rms(x: ArrayLike) -> float:
     """Root mean square, the basic evaluation of ISO 2631-1 6.1 (Eq. 1).
 
     Parameters
@@ -432,7 +439,7 @@ def rms(x):
     return float(np.sqrt(np.mean(x**2)))
 
 
-def running_rms(x, fs, window=1.0):
+def running_rms(x: ArrayLike, fs: float, window: float = 1.0) -> np.ndarray:
     """Running r.m.s. with linear integration over `window` seconds (ISO 2631-1 6.3.1, Eq. 2).
 
     a_w(t0) = [(1/tau) integral from t0 - tau to t0 of a_w(t)^2 dt]^(1/2).
@@ -468,7 +475,7 @@ def running_rms(x, fs, window=1.0):
     return np.sqrt(np.maximum(energy[samples:] - energy[:-samples], 0.0) / samples)
 
 
-def mtvv(x, fs, window=1.0):
+def mtvv(x: ArrayLike, fs: float, window: float = 1.0) -> float:
     """Maximum transient vibration value: the largest running r.m.s. (ISO 2631-1 6.3.1, Eq. 3).
 
     Parameters
@@ -493,7 +500,7 @@ def mtvv(x, fs, window=1.0):
     return float(running_rms(x, fs, window).max())
 
 
-def vdv(x, fs):
+def vdv(x: ArrayLike, fs: float) -> float:
     """Vibration dose value, (integral of a_w^4 dt)^(1/4), in m/s^1.75 (ISO 2631-1 6.3.2, Eq. 4).
 
     Parameters
@@ -520,7 +527,7 @@ def vdv(x, fs):
     return float((np.sum(x**4) / fs) ** 0.25)
 
 
-def crest_factor(x):
+def crest_factor(x: ArrayLike) -> float:
     """Peak over r.m.s. of a weighted signal (ISO 2631-1 6.2.1); above 9 the r.m.s. method
     alone may underestimate the effects and MTVV or VDV should be reported.
 
@@ -543,7 +550,7 @@ def crest_factor(x):
     return float(np.abs(x).max() / rms(x))
 
 
-def comfort_reaction(a_w):
+def comfort_reaction(a_w: float) -> str:
     """Likely reactions to an overall weighted acceleration (ISO 2631-1 Annex C.2.3).
 
     The standard's bands overlap, so every band that contains `a_w` is returned.
@@ -572,7 +579,12 @@ def comfort_reaction(a_w):
     return tuple(name for name, low, high in COMFORT_BANDS if low <= a_w < high)
 
 
-def equivalent_rms(a_w, duration, reference_duration=8 * 3600.0, rule="B.1"):
+def equivalent_rms(
+    a_w: float,
+    duration: float,
+    reference_duration: float = 8 * 3600.0,
+    rule: Literal["B.1", "B.2"] = "B.1",
+) -> float:
     """Carry a weighted r.m.s. to another exposure time by Annex B's time dependence.
 
     Eq. B.1: a_w1 T1^(1/2) = a_w2 T2^(1/2); Eq. B.2: a_w1 T1^(1/4) = a_w2 T2^(1/4).
@@ -607,7 +619,7 @@ def equivalent_rms(a_w, duration, reference_duration=8 * 3600.0, rule="B.1"):
     return float(a_w * (duration / reference_duration) ** exponent)
 
 
-def exposure_vdv(vdv_measured, measured_duration, exposure_duration):
+def exposure_vdv(vdv_measured: float, measured_duration: float, exposure_duration: float) -> float:
     """VDV of a whole exposure from a shorter stationary sample: VDV (T/t)^(1/4) (6.3.2).
 
     Parameters
@@ -634,7 +646,9 @@ def exposure_vdv(vdv_measured, measured_duration, exposure_duration):
     return float(vdv_measured * (exposure_duration / measured_duration) ** 0.25)
 
 
-def health_guidance(a_w=None, duration=None, vdv_value=None):
+def health_guidance(
+    a_w: float | None = None, duration: float | None = None, vdv_value: float | None = None
+) -> str:
     """Where an exposure sits against the health guidance caution zone (Annex B.3.1, Fig. B.1).
 
     Give `a_w` (weighted r.m.s. over the exposure, m/s^2) with `duration` (s), or the

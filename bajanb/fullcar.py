@@ -42,6 +42,7 @@ import math
 from dataclasses import dataclass, fields
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 DOF_NAMES = (
     "seat",
@@ -177,7 +178,7 @@ def _links(params):
     return np.array(rows), np.array(stiffness), np.array(damping)
 
 
-def tire_stiffness(params=BAJA):
+def tire_stiffness(params: FullCarParameters = BAJA) -> np.ndarray:
     """Tire stiffnesses k6..k9 of FR, FL, RL, RR (Table 2).
 
     Parameters
@@ -199,7 +200,7 @@ def tire_stiffness(params=BAJA):
     return np.array([params.front_tire_stiffness] * 2 + [params.rear_tire_stiffness] * 2)
 
 
-def tire_damping(params=BAJA):
+def tire_damping(params: FullCarParameters = BAJA) -> np.ndarray:
     """Tire damping c6..c9 of FR, FL, RL, RR (Table 2).
 
     Parameters
@@ -221,7 +222,7 @@ def tire_damping(params=BAJA):
     return np.array([params.front_tire_damping] * 2 + [params.rear_tire_damping] * 2)
 
 
-def suspension_rows(params=BAJA):
+def suspension_rows(params: FullCarParameters = BAJA) -> np.ndarray:
     """Rows that map the DoF vector to the four suspension stretches, shape (4, 8).
 
     Row i gives body point minus wheel at corner i (FR, FL, RL, RR): with
@@ -251,7 +252,7 @@ def suspension_rows(params=BAJA):
     return _links(params)[0][1:]
 
 
-def structure_matrices(params=BAJA):
+def structure_matrices(params: FullCarParameters = BAJA) -> tuple[np.ndarray, np.ndarray]:
     """Damping and stiffness matrices of the car without its tires, each shape (8, 8).
 
     The seat cushion and the four suspensions only (k1..k5, c1..c5): ``matrices``
@@ -282,7 +283,7 @@ def structure_matrices(params=BAJA):
     return rows.T @ (damping[:, None] * rows), rows.T @ (stiffness[:, None] * rows)
 
 
-def matrices(params=BAJA):
+def matrices(params: FullCarParameters = BAJA) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Mass, damping and stiffness matrices of Eq. 7.
 
     Parameters
@@ -330,7 +331,7 @@ def matrices(params=BAJA):
     return M, C, K
 
 
-def road_forces(params, z, z_rate):
+def road_forces(params: FullCarParameters, z: ArrayLike, z_rate: ArrayLike) -> np.ndarray:
     """Force vector F(t) of Eq. 7 from the road inputs under the four tires.
 
     F_i = k_t z_i + c_t dz_i/dt on wheel DoF z5..z8, zero on the others.
@@ -369,7 +370,7 @@ def road_forces(params, z, z_rate):
     return forces
 
 
-def static_wheel_loads(params=BAJA, gravity=GRAVITY):
+def static_wheel_loads(params: FullCarParameters = BAJA, gravity: float = GRAVITY) -> np.ndarray:
     """Static vertical load on each tire in N, shape (4,), FR, FL, RL, RR.
 
     The car at rest under gravity settles at K z_s = -g m, where m holds the
@@ -404,7 +405,7 @@ def static_wheel_loads(params=BAJA, gravity=GRAVITY):
     return -tire_stiffness(params) * static[4:]
 
 
-def suspension_travel(params, u):
+def suspension_travel(params: FullCarParameters, u: ArrayLike) -> np.ndarray:
     """Suspension deflection per corner, body point minus wheel, in m.
 
     Positive when the suspension extends (body corner moves up relative to the wheel).
@@ -433,7 +434,14 @@ def suspension_travel(params, u):
     return u @ suspension_rows(params).T
 
 
-def tire_forces(params, u, v, z, z_rate, gravity=GRAVITY):
+def tire_forces(
+    params: FullCarParameters,
+    u: ArrayLike,
+    v: ArrayLike,
+    z: ArrayLike,
+    z_rate: ArrayLike,
+    gravity: float = GRAVITY,
+) -> np.ndarray:
     """Total vertical force of each tire on its wheel, static load included, in N.
 
     F = F_static + k_t (z_road - z_wheel) + c_t (dz_road/dt - dz_wheel/dt), positive

@@ -21,11 +21,12 @@ References
 from __future__ import annotations
 
 import math
-from typing import NamedTuple
+from typing import Literal, NamedTuple
 
 import numpy as np
 import scipy.linalg
 import scipy.signal
+from numpy.typing import ArrayLike
 
 from .modal import check_definite, check_symmetric
 
@@ -103,7 +104,17 @@ def _effective_solver(M, C, K, dt, beta, gamma):
     return lambda rhs: scipy.linalg.cho_solve(factor, rhs)
 
 
-def newmark_textbook(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5):
+def newmark_textbook(
+    M: ArrayLike,
+    C: ArrayLike,
+    K: ArrayLike,
+    F: ArrayLike,
+    dt: float,
+    u0: ArrayLike | None = None,
+    v0: ArrayLike | None = None,
+    beta: float = 0.25,
+    gamma: float = 0.5,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Newmark integration of M a + C v + K u = F, one step at a time, as in the textbook.
 
     The algorithm of Rao, *Mechanical Vibrations*, Sec. 11.7 (Newmark's beta method) that
@@ -174,7 +185,9 @@ def newmark_textbook(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5):
     return u, v, a
 
 
-def newmark_recurrence(M, C, K, dt, beta=0.25, gamma=0.5):
+def newmark_recurrence(
+    M: ArrayLike, C: ArrayLike, K: ArrayLike, dt: float, beta: float = 0.25, gamma: float = 0.5
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The Newmark step as a linear recurrence on x = (u, v).
 
     x[j+1] = A x[j] + B0 F[j] + B1 F[j+1], with a[j] = M^-1 (F[j] - C v[j] - K u[j]).
@@ -245,7 +258,9 @@ class ModalRecurrence(NamedTuple):
     projection: np.ndarray
 
 
-def modal_recurrence(M, C, K, dt, beta=0.25, gamma=0.5):
+def modal_recurrence(
+    M: ArrayLike, C: ArrayLike, K: ArrayLike, dt: float, beta: float = 0.25, gamma: float = 0.5
+) -> ModalRecurrence | None:
     """Diagonalise the Newmark step of :func:`newmark_recurrence`.
 
     Parameters
@@ -277,7 +292,19 @@ def modal_recurrence(M, C, K, dt, beta=0.25, gamma=0.5):
     return ModalRecurrence(kept, back, projection @ B0, projection @ B1, projection)
 
 
-def newmark(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5, method="fast", block=16384):
+def newmark(
+    M: ArrayLike,
+    C: ArrayLike,
+    K: ArrayLike,
+    F: ArrayLike,
+    dt: float,
+    u0: ArrayLike | None = None,
+    v0: ArrayLike | None = None,
+    beta: float = 0.25,
+    gamma: float = 0.5,
+    method: Literal["fast", "textbook"] = "fast",
+    block: int = 16384,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Integrate M u'' + C u' + K u = F(t) by Newmark's method (Eq. 7).
 
     Average acceleration (beta = 1/4, gamma = 1/2, unconditionally stable) by

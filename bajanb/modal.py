@@ -15,6 +15,7 @@ from typing import NamedTuple
 
 import numpy as np
 import scipy.linalg
+from numpy.typing import ArrayLike
 
 
 class Modes(NamedTuple):
@@ -63,7 +64,7 @@ def check_definite(name, matrix, semi=False):
         )
 
 
-def modal_analysis(M, K):
+def modal_analysis(M: ArrayLike, K: ArrayLike) -> Modes:
     """Natural frequencies and mode shapes of M x'' + K x = 0.
 
     Solves the generalised symmetric eigenproblem K phi = omega^2 M phi
@@ -105,7 +106,9 @@ def modal_analysis(M, K):
     return Modes(frequencies, shapes)
 
 
-def free_vibration(M, K, u0, v0, t):
+def free_vibration(
+    M: ArrayLike, K: ArrayLike, u0: ArrayLike, v0: ArrayLike, t: ArrayLike
+) -> np.ndarray:
     """Closed-form free vibration of M x'' + K x = 0 by modal superposition.
 
     With mass-normalised modes phi_i (phi_i^T M phi_i = 1) and omega_i > 0,
@@ -197,7 +200,7 @@ def _pair_real_roots(values, vectors):
     return pairs
 
 
-def damped_modes(M, C, K):
+def damped_modes(M: ArrayLike, C: ArrayLike, K: ArrayLike) -> DampedModes:
     """Damped modes of M x'' + C x' + K x = 0 from the state-space eigenvalues.
 
     The first-order form y' = A y with y = (x, x'),

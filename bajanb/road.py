@@ -20,8 +20,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
+from numpy.typing import ArrayLike
+
+Eq5 = Literal["corrected", "printed"]
+"""The two readings of the paper's Eq. 5 (see :func:`road_profile`)."""
 
 REFERENCE_SPATIAL_FREQUENCY = 0.1
 """n0 of ISO 8608, in cycles/m."""
@@ -58,7 +63,7 @@ CLASS_BOUNDS = {
 lower limit and H no upper limit in the standard)."""
 
 
-def roughness_coefficient(road_class):
+def roughness_coefficient(road_class: str | float) -> float:
     """Degree of roughness Gd(n0) of a road class, in m^3.
 
     Parameters
@@ -112,7 +117,7 @@ def _frequencies(name, values):
     return values
 
 
-def spatial_psd(n, road_class):
+def spatial_psd(n: ArrayLike, road_class: str | float) -> np.ndarray:
     """Displacement PSD of an ISO 8608 road in the spatial domain.
 
     Gd(n) = Gd(n0) (n / n0)^-w with n0 = 0.1 cycles/m and w = 2 (ISO 8608, 5.3).
@@ -141,7 +146,7 @@ def spatial_psd(n, road_class):
     return gd0 * (n / REFERENCE_SPATIAL_FREQUENCY) ** (-WAVINESS)
 
 
-def temporal_psd(f, speed, road_class):
+def temporal_psd(f: ArrayLike, speed: float, road_class: str | float) -> np.ndarray:
     """Displacement PSD seen by a wheel at constant speed (the paper's Eq. 1).
 
     Gd(f) = v^(w-1) Gd(n0) (n0 / f)^w, i.e. Gd(n = f / v) / v.
@@ -176,7 +181,7 @@ def temporal_psd(f, speed, road_class):
     return speed ** (WAVINESS - 1.0) * gd0 * (n0 / f) ** WAVINESS
 
 
-def coherence(f, speed, cutoff=0.2):
+def coherence(f: ArrayLike, speed: float, cutoff: float = 0.2) -> np.ndarray:
     """Coherence between left and right tracks (the paper's Eq. 3).
 
     gamma(f) = v_l^2 / (v_l^2 + (f / v)^2), with cut-off v_l in cycles/m.
@@ -303,8 +308,15 @@ def _check_grid(speed, duration, dt, band):
 
 
 def road_lines(
-    road_class, speed, duration, dt, seed=None, band=ISO_BAND, cutoff=0.2, eq5="corrected"
-):
+    road_class: str | float,
+    speed: float,
+    duration: float,
+    dt: float,
+    seed: int | None = None,
+    band: tuple[float, float] = ISO_BAND,
+    cutoff: float = 0.2,
+    eq5: Eq5 = "corrected",
+) -> RoadLines:
     """Draw the random spectrum lines of Eqs. 4 and 5.
 
     Lines sit on f_k = k / duration (so df = 1 / duration) for every k with
@@ -371,8 +383,15 @@ def _synthesise(index, coefficients, steps):
 
 
 def road_profile(
-    road_class, speed, duration, dt, seed=None, band=ISO_BAND, cutoff=0.2, eq5="corrected"
-):
+    road_class: str | float,
+    speed: float,
+    duration: float,
+    dt: float,
+    seed: int | None = None,
+    band: tuple[float, float] = ISO_BAND,
+    cutoff: float = 0.2,
+    eq5: Eq5 = "corrected",
+) -> RoadProfile:
     """Generate right and left track profiles in time (Eqs. 4 and 5) by inverse FFT.
 
     The sum of cosines of Eq. 4 is evaluated exactly, in O(N log N), on the grid
@@ -423,8 +442,15 @@ def road_profile(
 
 
 def road_profile_sum_of_cosines(
-    road_class, speed, duration, dt, seed=None, band=ISO_BAND, cutoff=0.2, eq5="corrected"
-):
+    road_class: str | float,
+    speed: float,
+    duration: float,
+    dt: float,
+    seed: int | None = None,
+    band: tuple[float, float] = ISO_BAND,
+    cutoff: float = 0.2,
+    eq5: Eq5 = "corrected",
+) -> RoadProfile:
     """Literal sum of cosines of Eqs. 4 and 5: the slow reference for :func:`road_profile`.
 
     Costs O(N K) for N samples and K lines. Same arguments and result as
@@ -479,7 +505,7 @@ def road_profile_sum_of_cosines(
     return RoadProfile(t, right, left, right_rate, left_rate, float(speed), float(dt))
 
 
-def delay(signal, dt, lag):
+def delay(signal: ArrayLike, dt: float, lag: float) -> np.ndarray:
     """Delay a periodic, band-limited signal by `lag` seconds exactly, by a spectral phase shift.
 
     Returns s(t - lag) u(t - lag): the periodic signal shifted, then set to zero
@@ -526,7 +552,7 @@ def delay(signal, dt, lag):
     return shifted
 
 
-def wheel_inputs(profile, wheelbase):
+def wheel_inputs(profile: RoadProfile, wheelbase: float) -> tuple[np.ndarray, np.ndarray]:
     """Road heights and rates at the four wheels (Eq. 6).
 
     Front right follows the right track, front left the left track; each rear

@@ -21,8 +21,9 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.special
+from numpy.typing import ArrayLike
 
-from .comfort import weighting_response
+from .comfort import Curve, weighting_response
 from .fullcar import (
     BAJA,
     GRAVITY,
@@ -38,7 +39,7 @@ from .road import ISO_BAND, coherence, roughness_coefficient, temporal_psd
 WHEEL_DOF = slice(4, 8)
 
 
-def receptance(f, params=BAJA):
+def receptance(f: ArrayLike, params: FullCarParameters = BAJA) -> np.ndarray:
     """Displacement response of the 8 DoF to unit wheel inputs, H(f).
 
     (K - w^2 M + i w C) H = B(w), with B the tire coupling k_t + i w c_t on the wheel rows.
@@ -77,7 +78,14 @@ def receptance(f, params=BAJA):
     return np.linalg.solve(dynamic, coupling)
 
 
-def wheel_input_spectrum(f, speed, road_class, wheelbase, cutoff=0.2, band=ISO_BAND):
+def wheel_input_spectrum(
+    f: ArrayLike,
+    speed: float,
+    road_class: str | float,
+    wheelbase: float,
+    cutoff: float = 0.2,
+    band: tuple[float, float] = ISO_BAND,
+) -> np.ndarray:
     """One-sided cross-spectral matrix of the wheel inputs FR, FL, RL, RR, in m^2/Hz.
 
     S[i, j] = E[Z_i conj(Z_j)] per Hz. Each track has the PSD Gd(f) of Eq. 1 inside
@@ -167,8 +175,14 @@ def _integrate(psd, f):
 
 
 def spectral_response(
-    road_class, speed, params=BAJA, curve=None, points=2000, cutoff=0.2, band=ISO_BAND
-):
+    road_class: str | float,
+    speed: float,
+    params: FullCarParameters = BAJA,
+    curve: Curve | None = None,
+    points: int = 2000,
+    cutoff: float = 0.2,
+    band: tuple[float, float] = ISO_BAND,
+) -> SpectralResponse:
     """PSDs and RMS values of the whole car on an ISO 8608 road at constant speed.
 
     Parameters
@@ -239,7 +253,12 @@ def spectral_response(
     )
 
 
-def acceleration_rms(road_class, speed, params=BAJA, curve=None):
+def acceleration_rms(
+    road_class: str | float,
+    speed: float,
+    params: FullCarParameters = BAJA,
+    curve: Curve | None = None,
+) -> np.ndarray:
     """RMS acceleration of the 8 DoF straight from the road PSD, m/s^2 (rad/s^2).
 
     Weighted by the ISO 2631-1 `curve` ("Wk", "Wd", "Wf") when given. See
@@ -271,7 +290,9 @@ def acceleration_rms(road_class, speed, params=BAJA, curve=None):
     return result.acceleration_rms if curve is None else result.weighted_acceleration_rms
 
 
-def comfort_map(road_classes, speeds, params=BAJA, curve="Wk", dof=0):
+def comfort_map(
+    road_classes, speeds, params: FullCarParameters = BAJA, curve: Curve | None = "Wk", dof: int = 0
+) -> np.ndarray:
     """Weighted RMS acceleration of one DoF over road classes and speeds, m/s^2.
 
     One frequency-domain solve per speed; classes follow by the sqrt(Gd(n0)) scaling
@@ -315,7 +336,12 @@ def comfort_map(road_classes, speeds, params=BAJA, curve="Wk", dof=0):
     return scale[:, None] * per_speed[None, :]
 
 
-def lift_off_probability(road_class, speed, params=BAJA, gravity=GRAVITY):
+def lift_off_probability(
+    road_class: str | float,
+    speed: float,
+    params: FullCarParameters = BAJA,
+    gravity: float = GRAVITY,
+) -> np.ndarray:
     """Share of time each tire would pull, P(F_tire < 0), for a Gaussian road.
 
     A linear car on a Gaussian road has a Gaussian dynamic tire force of r.m.s.
