@@ -48,7 +48,24 @@ ANSWERS: dict[str, Answer] = {}
 
 
 def answer(key: str, rtol: float = 0.02, atol: float = 0.0, hint: str = ""):
-    """Register a zero-argument function as the reference answer of exercise `key`."""
+    """Register a zero-argument function as the reference answer of exercise `key`.
+
+    Parameters
+    ----------
+    key : str
+        ``"NN.k"``: notebook NN, exercise k.
+    rtol : float, optional
+        Relative tolerance a student's value may miss the answer by (dimensionless).
+    atol : float, optional
+        Absolute tolerance, in the unit of the answer.
+    hint : str, optional
+        Printed by :func:`check` when the value is not yet right.
+
+    Returns
+    -------
+    callable
+        A decorator that registers the function and returns it unchanged.
+    """
 
     def register(compute):
         if key in ANSWERS:
@@ -61,6 +78,18 @@ def answer(key: str, rtol: float = 0.02, atol: float = 0.0, hint: str = ""):
 
 def is_right(key: str, value) -> bool:
     """True when `value` matches the reference answer of exercise `key` within its tolerance.
+
+    Parameters
+    ----------
+    key : str
+        ``"NN.k"``: notebook NN, exercise k.
+    value : float, array_like or str
+        The student's answer, in the unit the exercise asks for.
+
+    Returns
+    -------
+    bool
+        True when `value` has the answer's shape and lies within its tolerances.
 
     Examples
     --------
@@ -100,6 +129,22 @@ def check(key: str, value) -> bool:
     -------
     bool
         True when right.
+
+    Examples
+    --------
+    >>> @answer("doc.2", rtol=1e-6, hint="The mass is in kg.")
+    ... def _mass():
+    ...     return 82.4
+    >>> check("doc.2", 82.4)
+    Exercise doc.2: right.
+    True
+    >>> check("doc.2", 0.0824)
+    Exercise doc.2: not yet. Hint: The mass is in kg.
+    False
+    >>> check("doc.2", ...)
+    Exercise doc.2: put your answer in place of the ... and run the cell again.
+    False
+    >>> _ = ANSWERS.pop("doc.2")
     """
     if value is None or value is Ellipsis:
         print(f"Exercise {key}: put your answer in place of the ... and run the cell again.")
