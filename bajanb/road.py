@@ -446,11 +446,12 @@ def road_profile_sum_of_cosines(
     return RoadProfile(t, right, left, right_rate, left_rate, float(speed), float(dt))
 
 
-def delay(signal, dt, lag):
+def delay(signal, dt, lag, causal=True):
     """Delay a periodic, band-limited signal by `lag` seconds exactly, by a spectral phase shift.
 
     Returns s(t - lag) u(t - lag): the periodic signal shifted, then set to zero
-    before `lag` (Heaviside, the paper's Eq. 6). The shift is exact for any
+    before `lag` (Heaviside, the paper's Eq. 6); with ``causal=False`` the
+    periodic shift s(t - lag) alone, without the zeros. The shift is exact for any
     `lag`, not rounded to a sample, for a signal that is a trigonometric
     polynomial on its record (as :func:`road_profile` makes).
 
@@ -462,6 +463,8 @@ def delay(signal, dt, lag):
         Time step in s.
     lag : float
         Delay in s, >= 0.
+    causal : bool, optional
+        True (default): zero before `lag` (Eq. 6's Heaviside step).
 
     Returns
     -------
@@ -489,11 +492,12 @@ def delay(signal, dt, lag):
     if steps % 2 == 0:
         shift[-1] = np.cos(2 * np.pi * f[-1] * lag)  # the Nyquist bin stays real
     shifted = np.fft.irfft(spectrum * shift, n=steps)
-    shifted[np.arange(steps) * dt < lag] = 0.0
+    if causal:
+        shifted[np.arange(steps) * dt < lag] = 0.0
     return shifted
 
 
-def wheel_inputs(profile, wheelbase):
+def wheel_inputs(profile, wheelbase, history=False):
     """Road heights and rates at the four wheels (Eq. 6).
 
     Front right follows the right track, front left the left track; each rear
@@ -502,12 +506,20 @@ def wheel_inputs(profile, wheelbase):
     shift), not rounded to a sample. The rear rate is the delayed front rate;
     the step at t = T (Eq. 6's Heaviside) enters as a jump in height only.
 
+    With ``history=True`` there is no Heaviside step: before T each rear wheel
+    reads the stretch of road behind the start. The record is periodic with
+    period duration, so that stretch is the record's last T seconds: the road is
+    a closed loop of length speed x duration, as a lap course is.
+
     Parameters
     ----------
     profile : RoadProfile
         From :func:`road_profile`.
     wheelbase : float
         Distance between the axles, l = l_f + l_r, in m.
+    history : bool, optional
+        False (default): the paper's Eq. 6, rear inputs zero before T. True: the
+        rear wheels read the road behind the start.
 
     Returns
     -------
@@ -522,6 +534,12 @@ def wheel_inputs(profile, wheelbase):
     >>> z, z_rate = wheel_inputs(p, wheelbase=1.4)  # T = 0.14 s = 140 samples
     >>> bool(np.allclose(z[140:, 3], z[:-140, 0]))
     True
+
+    With the road's history the rear wheels start on the record's end:
+
+    >>> z_h, _ = wheel_inputs(p, wheelbase=1.4, history=True)
+    >>> bool(np.allclose(z_h[:140, 3], z[-140:, 0])), bool(np.array_equal(z_h[140:], z[140:]))
+    (True, True)
     """
     if not isinstance(profile, RoadProfile):
         raise TypeError(f"profile must be a RoadProfile, got {type(profile).__name__}")
@@ -531,21 +549,23 @@ def wheel_inputs(profile, wheelbase):
         raise ValueError(
             f"wheelbase/speed = {lag:.4g} s must be shorter than the record ({profile.duration} s)"
         )
+    if not isinstance(history, (bool, np.bool_)):
+        raise TypeError(f"history must be True or False, got {type(history).__name__}")
     dt = profile.dt
     z = np.column_stack(
         [
             profile.right,
             profile.left,
-            delay(profile.left, dt, lag),
-            delay(profile.right, dt, lag),
+            delay(profile.left, dt, lag, causal=not history),
+            delay(profile.right, dt, lag, causal=not history),
         ]
     )
     z_rate = np.column_stack(
         [
             profile.right_rate,
             profile.left_rate,
-            delay(profile.left_rate, dt, lag),
-            delay(profile.right_rate, dt, lag),
+            delay(profile.left_rate, dt, lag, causal=not history),
+            delay(profile.right_rate, dt, lag, causal=not history),
         ]
     )
     return z, z_rate

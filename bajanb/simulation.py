@@ -111,6 +111,12 @@ class SimulationResult:
         return DofResponse(self.u[:, i], self.v[:, i], self.a[:, i])
 
 
+def _static_start(params, K, z0):
+    """Static equilibrium u(0) on the wheel inputs z0 (m): K u0 = k_t z0 on the wheel rows."""
+    tire_springs = road_forces(params, z0[None, :], np.zeros((1, 4)))[0]
+    return np.linalg.solve(K, tire_springs)
+
+
 def simulate(
     road_class="H",
     speed=10.0,
@@ -121,12 +127,31 @@ def simulate(
     method="fast",
     tire_contact="linear",
     bump_stops=None,
+    start="rest",
 ):
     """Response of the full car to an ISO 8608 road at constant speed.
 
     Builds the road (Eqs. 4 and corrected 5), the wheel inputs with the rear
     delay (Eq. 6), the matrices of Eq. 7 and integrates by Newmark (average
     acceleration), starting at rest at t = 0 as in the paper.
+
+    Two starts:
+
+    * ``start="rest"`` (default), the paper's: every DoF at zero with zero velocity
+      while the front wheels already stand on the road's height z(0) != 0, and the
+      rear inputs zero until T = wheelbase / speed (Eq. 6's Heaviside step). The
+      tires see a step at t = 0 (and the rear ones another at T), a start-up
+      transient that decays within about 2 s. It is the default because it
+      reproduces the paper's Figs. 3 and 4 and every number of the course.
+    * ``start="equilibrium"``: the rear wheels read the road behind the start
+      (:func:`bajanb.road.wheel_inputs` with ``history=True``; the road is a closed
+      loop of length speed x duration), and the car starts at rest in static
+      equilibrium on the road's initial heights: K u(0) = k_t z(0) on the wheel rows,
+      v(0) = 0. No tire sees a step, so there is no start-up spike; on a road held
+      at z(0) the car stays at rest. (Only the tire dampers see the road's initial
+      rate, c_t dz/dt(0), a force of order c_t times the road rate; a start at the
+      quasi-static velocity K v(0) = k_t dz/dt(0) was tried and gives larger
+      start-up peaks on class H.)
 
     Parameters
     ----------
@@ -151,6 +176,8 @@ def simulate(
         :func:`bajanb.wheelhop.newmark_contact`.
     bump_stops : BumpStops or None, optional
         Bump stops on the four suspensions (unilateral model only).
+    start : {"rest", "equilibrium"}, optional
+        Initial state and rear-wheel inputs before T, see above.
 
     Returns
     -------
@@ -161,6 +188,15 @@ def simulate(
     >>> r = simulate("C", speed=10.0, duration=10.0, dt=1e-3)
     >>> r.u.shape, r.dof("seat").a.shape
     ((10000, 8), (10000,))
+
+    The paper's start (the course's Fig. 4 case) kicks the front right wheel at
+    t = 0; the equilibrium start does not:
+
+    >>> rest = simulate("H", 10.0, duration=20.0)
+    >>> calm = simulate("H", 10.0, duration=20.0, start="equilibrium")
+    >>> first = rest.t < 0.1
+    >>> bool(np.abs(rest.a[first, 4]).max() > 4 * np.abs(calm.a[first, 4]).max())
+    True
     """
     if not isinstance(params, FullCarParameters):
         raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
@@ -170,11 +206,19 @@ def simulate(
         raise TypeError(f"bump_stops must be a BumpStops or None, got {type(bump_stops).__name__}")
     if bump_stops is not None and tire_contact == "linear":
         raise ValueError("bump_stops need tire_contact='unilateral' (the linear model has none)")
+    if start not in ("rest", "equilibrium"):
+        raise ValueError(f"start must be 'rest' or 'equilibrium', got {start!r}")
     profile = road_profile(road_class, speed, duration, dt, seed=seed)
-    z, z_rate = wheel_inputs(profile, params.wheelbase)
     M, C, K = matrices(params)
+    if start == "rest":
+        z, z_rate = wheel_inputs(profile, params.wheelbase)
+        u0 = v0 = None
+    else:
+        z, z_rate = wheel_inputs(profile, params.wheelbase, history=True)
+        u0, v0 = _static_start(params, K, z[0]), None
     if tire_contact == "linear":
-        u, v, a = newmark(M, C, K, road_forces(params, z, z_rate), profile.dt, method=method)
+        forces = road_forces(params, z, z_rate)
+        u, v, a = newmark(M, C, K, forces, profile.dt, u0, v0, method=method)
         force = tire_forces(params, u, v, z, z_rate)
     else:
         kt, ct = tire_stiffness(params), tire_damping(params)
@@ -193,6 +237,8 @@ def simulate(
             static_wheel_loads(params),
             z,
             z_rate,
+            u0=u0,
+            v0=v0,
             stop_rows=_links(params)[0][1:],
             stops=bump_stops,
             method=method,

@@ -73,3 +73,85 @@ def test_public_names_are_exported():
     for name in bajanb.__all__:
         assert hasattr(bajanb, name), name
     assert dataclasses.is_dataclass(bajanb.SimulationResult)
+
+
+def test_rest_start_is_the_default_and_the_paper_routine_bit_for_bit():
+    """start="rest" is the default and runs exactly the paper's pipeline (Eq. 6's step)."""
+    default = simulate("H", speed=10.0, duration=3.0, dt=1e-3, seed=0)
+    rest = simulate("H", speed=10.0, duration=3.0, dt=1e-3, seed=0, start="rest")
+    profile = road_profile("H", 10.0, 3.0, 1e-3, seed=0)
+    z, z_rate = wheel_inputs(profile, BAJA.wheelbase)
+    M, C, K = matrices()
+    u, v, a = newmark(M, C, K, road_forces(BAJA, z, z_rate), 1e-3)
+    for x, y in ((default.u, u), (default.v, v), (default.a, a), (default.z, z)):
+        assert np.array_equal(x, y)
+    for name in ("u", "v", "a", "z", "z_rate", "tire_force"):
+        assert np.array_equal(getattr(default, name), getattr(rest, name))
+    assert np.all(rest.u[0] == 0) and np.all(rest.z[rest.t < BAJA.wheelbase / 10.0, 2:] == 0)
+
+
+def _start_peak_in_sigmas(result):
+    """Largest |a| over the first 0.1 s, per DoF, in units of the RMS after 2 s."""
+    sigma = np.sqrt(np.mean(result.a[result.t >= 2.0] ** 2, axis=0))
+    return np.abs(result.a[result.t < 0.1]).max(axis=0) / sigma
+
+
+@pytest.mark.parametrize("seed", [0, 1, 4])
+@pytest.mark.parametrize("speed", [5.0, 10.0, 20.0])
+def test_equilibrium_start_has_no_start_up_spike(seed, speed):
+    """The first 0.1 s stay within 4 sigma of the steady record on every DoF."""
+    calm = simulate("H", speed, duration=8.0, seed=seed, start="equilibrium")
+    assert _start_peak_in_sigmas(calm).max() < 4.0
+
+
+def test_rest_start_has_the_spike_the_equilibrium_start_removes():
+    """Seed 0 at 10 m/s, 20 s (notebook 05's case): the paper's start kicks the front wheels."""
+    rest = simulate("H", 10.0, duration=20.0, seed=0)
+    assert _start_peak_in_sigmas(rest)[dof_index("FR")] > 6.0
+
+
+def test_equilibrium_start_is_static_equilibrium_on_the_initial_road():
+    """Held at its initial heights the road keeps the car at rest: a(t) = 0 to rounding."""
+    r = simulate("H", 10.0, duration=2.0, seed=3, start="equilibrium")
+    M, C, K = matrices()
+    held = np.repeat(r.z[:1], 200, axis=0)
+    forces = road_forces(BAJA, held, np.zeros_like(held))
+    assert np.abs(K @ r.u[0] - forces[0]).max() < 1e-9 * np.abs(forces[0]).max()
+    assert np.all(r.v[0] == 0)
+    u, v, a = newmark(M, C, K, forces, 1e-3, r.u[0], np.zeros(8))
+    assert np.abs(a).max() < 1e-8  # m/s^2 against about 1e3 on the wheels at a rest start
+    assert np.abs(u - r.u[0]).max() < 1e-12
+    # with the road moving only the tire dampers see its rate at t = 0
+    expected = np.zeros(8)
+    expected[4:] = 150.0 * r.z_rate[0] / np.diag(M)[4:]
+    assert np.allclose(r.a[0], expected, rtol=1e-9, atol=1e-9)
+
+
+def test_equilibrium_start_reads_the_road_behind_the_start():
+    r = simulate("H", 10.0, duration=4.0, seed=2, start="equilibrium")
+    rest = simulate("H", 10.0, duration=4.0, seed=2)
+    lag = BAJA.wheelbase / 10.0
+    before = r.t < lag
+    assert np.all(np.abs(r.z[before, 2:]) > 0)
+    assert np.array_equal(r.z[~before], rest.z[~before])
+    assert np.array_equal(r.z[:, :2], rest.z[:, :2])
+    # the road is a loop: behind the start lies the record's end, read by the front wheels
+    front_end = road_profile("H", 10.0, 4.0, 1e-3, seed=2)
+    expected = bajanb.road.delay(front_end.right, 1e-3, lag, causal=False)
+    assert np.allclose(r.z[before, 3], expected[before], rtol=0, atol=1e-12)
+    # long after the start both starts give the same car (the transient has decayed)
+    assert np.abs(r.u[-1] - rest.u[-1]).max() < 0.05 * np.abs(rest.u).max()
+
+
+def test_equilibrium_start_unilateral_matches_linear_while_the_tires_stay_down():
+    linear = simulate("C", 8.0, duration=3.0, seed=1, start="equilibrium")
+    contact = simulate(
+        "C", 8.0, duration=3.0, seed=1, start="equilibrium", tire_contact="unilateral"
+    )
+    assert linear.tire_force.min() > 0
+    assert np.abs(contact.u - linear.u).max() < 1e-8
+
+
+def test_start_must_be_named():
+    with pytest.raises(ValueError, match="start must be"):
+        simulate("C", 8.0, duration=1.0, start="moving")
