@@ -122,6 +122,50 @@ def check(key: str, value) -> bool:
 
 # --- notebook 03 ---
 
+
+@answer(
+    "03.1",
+    rtol=0.01,
+    hint="set seat_stiffness=1e9 with dataclasses.replace; the lowest mode is now bounce",
+)
+def _rigid_seat_bounce():
+    import dataclasses
+
+    from . import fullcar, modal
+
+    rigid = dataclasses.replace(fullcar.BAJA, seat_stiffness=1e9)
+    M, _, K = fullcar.matrices(rigid)
+    return modal.modal_analysis(M, K).frequencies[0]
+
+
+@answer("03.2", rtol=0.005, hint="k2 + k6 over m3, square root, over 2 pi")
+def _front_wheel_hop_quarter_car():
+    from . import fullcar
+
+    p = fullcar.BAJA
+    stiffness = p.front_suspension_stiffness + p.front_tire_stiffness
+    return np.sqrt(stiffness / p.front_wheel_mass) / (2 * np.pi)
+
+
+@answer(
+    "03.3",
+    rtol=0.01,
+    hint="halve both suspension dampings; damped_modes(...).damped_frequencies[4]",
+)
+def _halved_dampers_slowest_wheel_mode():
+    import dataclasses
+
+    from . import fullcar, modal
+
+    p = fullcar.BAJA
+    soft = dataclasses.replace(
+        p,
+        front_suspension_damping=p.front_suspension_damping / 2,
+        rear_suspension_damping=p.rear_suspension_damping / 2,
+    )
+    return modal.damped_modes(*fullcar.matrices(soft)).damped_frequencies[4]
+
+
 # --- notebook 04 ---
 
 # --- notebook 05 ---
