@@ -168,6 +168,48 @@ def _halved_dampers_slowest_wheel_mode():
 
 # --- notebook 04 ---
 
+
+def _chain():
+    """Notebook 04's 4-DoF chain: M (kg), K (N/m), u0 (m), v0 (m/s)."""
+    M = np.diag([2.0, 1.5, 1.0, 0.5])
+    K = 10.0 * np.array([[3.0, -1, 0, 0], [-1, 2, -1, 0], [0, -1, 2, -1], [0, 0, -1, 1]])
+    return M, K, np.array([1.0, 0.0, -0.5, 0.0]), np.array([0.0, 2.0, 0.0, -1.0])
+
+
+@answer("04.1", rtol=0.01, hint="bisect on max |eig(A)| > 1 with newmark_recurrence(..., beta=1/6)")
+def _largest_stable_linear_acceleration_step():
+    from . import fullcar, modal
+
+    M, _, K = fullcar.matrices()
+    omega_max = 2 * np.pi * modal.modal_analysis(M, K).frequencies.max()
+    return 2 * np.sqrt(3) / omega_max
+
+
+@answer(
+    "04.2", rtol=0.02, hint="E = v M v / 2 + u K u / 2 at every step; beta=1/6, dt=0.1 s, 100 s"
+)
+def _linear_acceleration_energy_deviation():
+    from . import integration
+
+    M, K, u0, v0 = _chain()
+    u, v, _ = integration.newmark(M, 0 * K, K, np.zeros((1001, 4)), 0.1, u0, v0, beta=1 / 6)
+    energy = 0.5 * np.einsum("ti,ij,tj->t", v, M, v) + 0.5 * np.einsum("ti,ij,tj->t", u, K, u)
+    return np.abs(energy / energy[0] - 1).max()
+
+
+@answer(
+    "04.3", rtol=1e-6, atol=1e-9, hint="u at t = 5 s, all four DoF: compare with newmark_textbook"
+)
+def _own_newmark_step():
+    from . import integration
+
+    M, K, u0, v0 = _chain()
+    u, _, _ = integration.newmark_textbook(
+        M, 0.02 * K, K, np.zeros((501, 4)), 0.01, u0, v0, beta=1 / 6
+    )
+    return u[-1]
+
+
 # --- notebook 05 ---
 
 # --- notebook 06 ---
