@@ -212,6 +212,24 @@ def _own_newmark_step():
 
 # --- notebook 05 ---
 
+
+@answer(
+    "05.1", rtol=0.0, atol=0.5, hint="lift_off_probability('C', v).max() < 1e-3 for v = 1..30 m/s"
+)
+def _class_c_speed_limit():
+    from . import spectral
+
+    return max(v for v in range(1, 31) if spectral.lift_off_probability("C", float(v)).max() < 1e-3)
+
+
+@answer("05.2", rtol=0.03, hint="seat RMS acceleration at 20 m/s over that at 5 m/s, class H")
+def _seat_growth_5_to_20():
+    from . import spectral
+
+    rms = [spectral.spectral_response("H", v).acceleration_rms[0] for v in (5.0, 20.0)]
+    return rms[1] / rms[0]
+
+
 # --- notebook 06 ---
 
 # --- notebook 07 ---
