@@ -118,6 +118,33 @@ def check(key: str, value) -> bool:
 
 # --- notebook 01 ---
 
+
+@answer("01.1", rtol=0.02, hint="std of right_rate at 20 m/s over that at 10 m/s, same seed")
+def _road_velocity_growth():
+    from . import road
+
+    rates = [road.road_profile("E", v, 100.0, 1e-3, seed=1).right_rate for v in (10.0, 20.0)]
+    return np.std(rates[1]) / np.std(rates[0])
+
+
+@answer("01.2", rtol=0.01, hint="gamma = 1/2 where f / v equals the cut-off v_l = 0.2 cycles/m")
+def _half_coherence_frequency():
+    import scipy.optimize
+
+    from . import road
+
+    return scipy.optimize.brentq(lambda f: road.coherence(f, 10.0) - 0.5, 0.01, 50.0)
+
+
+@answer("01.3", hint="a class letter, 'A' to 'H'")
+def _class_closest_to_10_cm():
+    from . import road
+
+    low, high = road.ISO_BAND
+    rms = {c: np.sqrt(g * 0.1**2 * (1 / low - 1 / high)) for c, g in road.CLASSES.items()}
+    return min(rms, key=lambda c: abs(rms[c] - 0.10))
+
+
 # --- notebook 02 ---
 
 # --- notebook 03 ---
