@@ -83,6 +83,9 @@ class SimulationResult:
         m/s.
     dt : float
         s.
+    tire_contact : {"linear", "unilateral"}
+    start : {"rest", "equilibrium"}
+        The initial state, see :func:`simulate`.
     """
 
     t: np.ndarray
@@ -99,6 +102,7 @@ class SimulationResult:
     tire_contact: str = "linear"
     dof_names: tuple = DOF_NAMES
     wheel_names: tuple = WHEEL_NAMES
+    start: str = "rest"
 
     @property
     def suspension_travel(self):
@@ -256,4 +260,5 @@ def simulate(
         profile.dt,
         force,
         tire_contact,
+        start=start,
     )

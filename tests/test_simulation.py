@@ -88,6 +88,7 @@ def test_rest_start_is_the_default_and_the_paper_routine_bit_for_bit():
     for name in ("u", "v", "a", "z", "z_rate", "tire_force"):
         assert np.array_equal(getattr(default, name), getattr(rest, name))
     assert np.all(rest.u[0] == 0) and np.all(rest.z[rest.t < BAJA.wheelbase / 10.0, 2:] == 0)
+    assert default.start == rest.start == "rest"
 
 
 def _start_peak_in_sigmas(result):
@@ -113,6 +114,7 @@ def test_rest_start_has_the_spike_the_equilibrium_start_removes():
 def test_equilibrium_start_is_static_equilibrium_on_the_initial_road():
     """Held at its initial heights the road keeps the car at rest: a(t) = 0 to rounding."""
     r = simulate("H", 10.0, duration=2.0, seed=3, start="equilibrium")
+    assert r.start == "equilibrium"
     M, C, K = matrices()
     held = np.repeat(r.z[:1], 200, axis=0)
     forces = road_forces(BAJA, held, np.zeros_like(held))
