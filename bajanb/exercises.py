@@ -163,13 +163,144 @@ def check(key: str, value) -> bool:
 
 # --- notebook 01 ---
 
+
+@answer("01.1", rtol=0.02, hint="std of right_rate at 20 m/s over that at 10 m/s, same seed")
+def _road_velocity_growth():
+    from . import road
+
+    rates = [road.road_profile("E", v, 100.0, 1e-3, seed=1).right_rate for v in (10.0, 20.0)]
+    return np.std(rates[1]) / np.std(rates[0])
+
+
+@answer("01.2", rtol=0.01, hint="gamma = 1/2 where f / v equals the cut-off v_l = 0.2 cycles/m")
+def _half_coherence_frequency():
+    import scipy.optimize
+
+    from . import road
+
+    return scipy.optimize.brentq(lambda f: road.coherence(f, 10.0) - 0.5, 0.01, 50.0)
+
+
+@answer("01.3", hint="a class letter, 'A' to 'H'")
+def _class_closest_to_10_cm():
+    from . import road
+
+    low, high = road.ISO_BAND
+    rms = {c: np.sqrt(g * 0.1**2 * (1 / low - 1 / high)) for c, g in road.CLASSES.items()}
+    return min(rms, key=lambda c: abs(rms[c] - 0.10))
+
+
 # --- notebook 02 ---
 
 # --- notebook 03 ---
 
+
+@answer(
+    "03.1",
+    rtol=0.01,
+    hint="set seat_stiffness=1e9 with dataclasses.replace; the lowest mode is now bounce",
+)
+def _rigid_seat_bounce():
+    import dataclasses
+
+    from . import fullcar, modal
+
+    rigid = dataclasses.replace(fullcar.BAJA, seat_stiffness=1e9)
+    M, _, K = fullcar.matrices(rigid)
+    return modal.modal_analysis(M, K).frequencies[0]
+
+
+@answer("03.2", rtol=0.005, hint="k2 + k6 over m3, square root, over 2 pi")
+def _front_wheel_hop_quarter_car():
+    from . import fullcar
+
+    p = fullcar.BAJA
+    stiffness = p.front_suspension_stiffness + p.front_tire_stiffness
+    return np.sqrt(stiffness / p.front_wheel_mass) / (2 * np.pi)
+
+
+@answer(
+    "03.3",
+    rtol=0.01,
+    hint="halve both suspension dampings; damped_modes(...).damped_frequencies[4]",
+)
+def _halved_dampers_slowest_wheel_mode():
+    import dataclasses
+
+    from . import fullcar, modal
+
+    p = fullcar.BAJA
+    soft = dataclasses.replace(
+        p,
+        front_suspension_damping=p.front_suspension_damping / 2,
+        rear_suspension_damping=p.rear_suspension_damping / 2,
+    )
+    return modal.damped_modes(*fullcar.matrices(soft)).damped_frequencies[4]
+
+
 # --- notebook 04 ---
 
+
+def _chain():
+    """Notebook 04's 4-DoF chain: M (kg), K (N/m), u0 (m), v0 (m/s)."""
+    M = np.diag([2.0, 1.5, 1.0, 0.5])
+    K = 10.0 * np.array([[3.0, -1, 0, 0], [-1, 2, -1, 0], [0, -1, 2, -1], [0, 0, -1, 1]])
+    return M, K, np.array([1.0, 0.0, -0.5, 0.0]), np.array([0.0, 2.0, 0.0, -1.0])
+
+
+@answer("04.1", rtol=0.01, hint="bisect on max |eig(A)| > 1 with newmark_recurrence(..., beta=1/6)")
+def _largest_stable_linear_acceleration_step():
+    from . import fullcar, modal
+
+    M, _, K = fullcar.matrices()
+    omega_max = 2 * np.pi * modal.modal_analysis(M, K).frequencies.max()
+    return 2 * np.sqrt(3) / omega_max
+
+
+@answer(
+    "04.2", rtol=0.02, hint="E = v M v / 2 + u K u / 2 at every step; beta=1/6, dt=0.1 s, 100 s"
+)
+def _linear_acceleration_energy_deviation():
+    from . import integration
+
+    M, K, u0, v0 = _chain()
+    u, v, _ = integration.newmark(M, 0 * K, K, np.zeros((1001, 4)), 0.1, u0, v0, beta=1 / 6)
+    energy = 0.5 * np.einsum("ti,ij,tj->t", v, M, v) + 0.5 * np.einsum("ti,ij,tj->t", u, K, u)
+    return np.abs(energy / energy[0] - 1).max()
+
+
+@answer(
+    "04.3", rtol=1e-6, atol=1e-9, hint="u at t = 5 s, all four DoF: compare with newmark_textbook"
+)
+def _own_newmark_step():
+    from . import integration
+
+    M, K, u0, v0 = _chain()
+    u, _, _ = integration.newmark_textbook(
+        M, 0.02 * K, K, np.zeros((501, 4)), 0.01, u0, v0, beta=1 / 6
+    )
+    return u[-1]
+
+
 # --- notebook 05 ---
+
+
+@answer(
+    "05.1", rtol=0.0, atol=0.5, hint="lift_off_probability('C', v).max() < 1e-3 for v = 1..30 m/s"
+)
+def _class_c_speed_limit():
+    from . import spectral
+
+    return max(v for v in range(1, 31) if spectral.lift_off_probability("C", float(v)).max() < 1e-3)
+
+
+@answer("05.2", rtol=0.03, hint="seat RMS acceleration at 20 m/s over that at 5 m/s, class H")
+def _seat_growth_5_to_20():
+    from . import spectral
+
+    rms = [spectral.spectral_response("H", v).acceleration_rms[0] for v in (5.0, 20.0)]
+    return rms[1] / rms[0]
+
 
 # --- notebook 06 ---
 
