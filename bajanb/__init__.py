@@ -26,6 +26,7 @@ from . import (  # noqa: F401  (bajanb.<module> is always that module)
     modal,
     paper,
     plots,
+    progress,
     road,
     simulation,
     spectral,

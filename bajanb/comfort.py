@@ -518,3 +518,137 @@ def health_guidance(a_w=None, duration=None, vdv_value=None):
     if value < low:
         return "below the caution zone"
     return "within the caution zone" if value <= high else "above the caution zone"
+
+
+# --- streaming MTVV: the running r.m.s. maximum, chunk by chunk (moved from bajanb.endurance) ---
+
+
+@dataclass(frozen=True)
+class MTVVState:
+    """What :func:`mtvv_chunk` carries from one chunk to the next.
+
+    Window sums come from prefix sums restarted at every multiple of N samples of the
+    whole signal, so each window's value comes from the same additions whatever the
+    chunk boundaries: the MTVV of a chunked signal is bit for bit that of any other
+    chunking.
+
+    Attributes
+    ----------
+    samples : int
+        Window length N = round(tau fs).
+    block : ndarray, shape (< N,)
+        Squares (m^2/s^4) of the current, incomplete aligned block.
+    previous : ndarray, shape (N,) or None
+        Prefix sums of the squares over the last complete block, m^2/s^4.
+    maximum : float
+        Largest window sum of squares found so far, m^2/s^4.
+    count : int
+        Samples fed so far.
+    """
+
+    samples: int
+    block: np.ndarray
+    previous: np.ndarray | None
+    maximum: float
+    count: int
+
+
+def mtvv_state(fs, window=1.0):
+    """The empty state of a streamed MTVV (ISO 2631-1 6.3.1), for :func:`mtvv_chunk`.
+
+    Parameters
+    ----------
+    fs : float
+        Sampling rate in Hz.
+    window : float, optional
+        Integration time tau in s (1 s recommended).
+
+    Returns
+    -------
+    MTVVState
+    """
+    fs = _positive("fs", fs)
+    window = _positive("window", window)
+    samples = int(round(window * fs))
+    if samples < 1:
+        raise ValueError(f"window must span at least one sample, got {window} s at {fs} Hz")
+    return MTVVState(samples, np.empty(0), None, 0.0, 0)
+
+
+def _window_maximum(samples, previous, current):
+    """Largest sum over windows that start in the `previous` block and end in `current`."""
+    total = previous[-1]
+    i = np.arange(1, min(samples, current.size + 1))
+    sums = (total - previous[i - 1]) + current[i - 1]
+    return sums.max() if sums.size else 0.0
+
+
+def mtvv_chunk(x, state):
+    """Feed the next samples of a weighted acceleration to a streamed MTVV.
+
+    Parameters
+    ----------
+    x : ndarray, shape (T,)
+        Next samples of the weighted acceleration a_w, m/s^2.
+    state : MTVVState
+        From :func:`mtvv_state` or the previous call.
+
+    Returns
+    -------
+    MTVVState
+        Read the MTVV so far with :func:`mtvv_value`.
+
+    Examples
+    --------
+    In uneven chunks, the same MTVV as the whole signal (to rounding):
+
+    >>> a_w = np.random.default_rng(2).standard_normal(7000) * np.linspace(0.5, 2.0, 7000)
+    >>> state = mtvv_state(1000.0)
+    >>> for piece in np.split(a_w, [999, 1000, 4321]):
+    ...     state = mtvv_chunk(piece, state)
+    >>> bool(abs(mtvv_value(state) / mtvv(a_w, 1000.0) - 1) < 1e-12)
+    True
+    """
+    if not isinstance(state, MTVVState):
+        raise TypeError(f"state must be an MTVVState, got {type(state).__name__}")
+    x = _signal("x", x)
+    n, previous, maximum = state.samples, state.previous, state.maximum
+    data = np.concatenate([state.block, x**2])
+    full = data.size // n
+    for b in range(full):
+        prefix = np.cumsum(data[b * n : (b + 1) * n])
+        maximum = max(maximum, prefix[-1])  # the window that is the block
+        if previous is not None:
+            maximum = max(maximum, _window_maximum(n, previous, prefix))
+        previous = prefix
+    return MTVVState(n, data[full * n :], previous, maximum, state.count + x.size)
+
+
+def mtvv_value(state):
+    """The MTVV (ISO 2631-1 6.3.1, Eq. 3) of everything fed to a streamed state, m/s^2.
+
+    Parameters
+    ----------
+    state : MTVVState
+
+    Returns
+    -------
+    float
+        The largest running r.m.s. over the windows that fit in the samples fed.
+
+    Raises
+    ------
+    ValueError
+        When fewer samples than one window have been fed.
+    """
+    if not isinstance(state, MTVVState):
+        raise TypeError(f"state must be an MTVVState, got {type(state).__name__}")
+    if state.count < state.samples:
+        raise ValueError(
+            f"state holds {state.count} samples, fewer than one window of {state.samples}"
+        )
+    maximum = state.maximum
+    if state.previous is not None and state.block.size:
+        current = np.cumsum(state.block)
+        maximum = max(maximum, _window_maximum(state.samples, state.previous, current))
+    return math.sqrt(maximum / state.samples)

@@ -1,5 +1,11 @@
 """Long runs at bounded memory: the 4-hour endurance race, streamed chunk by chunk.
 
+This module is the orchestration: course road, wheel inputs, the car's response and
+the ISO 2631-1 statistics, chunk by chunk. The streaming parts live where their physics
+does: Newmark's exact recurrence in :func:`bajanb.integration.newmark_chunk`, the
+weighting filter in :func:`bajanb.comfort.weight_chunk`, the running-r.m.s. maximum in
+:func:`bajanb.comfort.mtvv_chunk`, and the progress bar in :mod:`bajanb.progress`.
+
 Each chunk carries over the Newmark state (the modal state of the exact recurrence),
 the ISO 2631 weighting filter's state and the running-r.m.s. window, so cutting the run
 into chunks does not change the answer: every step's numbers are bit for bit the same,
@@ -10,24 +16,25 @@ Only sums, maxima and the last second of the weighted signal are kept.
 from __future__ import annotations
 
 import math
-import sys
-import time
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.signal
 
 from .comfort import (
     comfort_reaction,
     equivalent_rms,
     health_guidance,
+    mtvv_chunk,
+    mtvv_state,
+    mtvv_value,
     weight_chunk,
     weighting_filter,
     weighting_state,
 )
 from .course import Course, Section, course_road, course_wheel_inputs, section_at
 from .fullcar import BAJA, FullCarParameters, _links, matrices, road_forces, tire_forces
-from .integration import modal_recurrence
+from .integration import newmark_chunk, newmark_stream, newmark_stream_state
+from .progress import ProgressBar
 
 STATIONARY_LAP_MAX = 20_000.0
 """Longest lap (m) synthesised for a single road class; longer runs repeat it."""
@@ -72,139 +79,6 @@ class RideStatistics:
     health_guidance_rms: str
     health_guidance_vdv: str
     section_dose: dict
-
-
-class _Progress:
-    """A progress bar: an ipywidgets bar in a notebook, a text line on a terminal."""
-
-    def __init__(self, total, enabled):
-        self.total, self.enabled, self.start = total, enabled, time.perf_counter()
-        self.widget = None
-        if not enabled:
-            return
-        try:
-            from IPython import get_ipython
-
-            if get_ipython() is not None and "IPKernelApp" in get_ipython().config:
-                import ipywidgets
-                from IPython.display import display
-
-                self.widget = ipywidgets.FloatProgress(min=0, max=total, description="ride")
-                self.label = ipywidgets.Label()
-                display(ipywidgets.HBox([self.widget, self.label]))
-        except ImportError:
-            self.widget = None
-
-    def update(self, done):
-        if not self.enabled:
-            return
-        elapsed = time.perf_counter() - self.start
-        remaining = elapsed * (self.total - done) / max(done, 1e-12)
-        text = (
-            f"{done:,.0f} / {self.total:,.0f} s simulated, elapsed {elapsed:.1f} s, "
-            f"about {remaining:.1f} s left"
-        )
-        if self.widget is not None:
-            self.widget.value = done
-            self.label.value = text
-        else:
-            bar = "#" * int(30 * done / self.total)
-            sys.stderr.write(f"\r[{bar:<30}] {text}")
-            if done >= self.total:
-                sys.stderr.write("\n")
-            sys.stderr.flush()
-
-
-class _RunningWindow:
-    """Maximum running mean square over N samples, independent of how the input is chunked.
-
-    Window sums are built from prefix sums restarted at every multiple of N in the
-    whole signal, so each window's value comes from the same additions whatever the
-    chunk boundaries.
-    """
-
-    def __init__(self, samples):
-        self.n = samples
-        self.block = np.empty(0)  # the current, incomplete aligned block
-        self.previous = None  # prefix sums of the last complete block
-        self.maximum = 0.0
-
-    def _windows(self, previous, current):
-        # windows starting in `previous` block at i = 1..n-1 end inside `current`
-        total = previous[-1]
-        i = np.arange(1, min(self.n, current.size + 1))
-        sums = (total - previous[i - 1]) + current[i - 1]
-        return sums.max() if sums.size else 0.0
-
-    def add(self, squares):
-        data = np.concatenate([self.block, squares])
-        full = data.size // self.n
-        for b in range(full):
-            prefix = np.cumsum(data[b * self.n : (b + 1) * self.n])
-            self.maximum = max(self.maximum, prefix[-1])  # the window that is the block
-            if self.previous is not None:
-                self.maximum = max(self.maximum, self._windows(self.previous, prefix))
-            self.previous = prefix
-        self.block = data[full * self.n :]
-
-    def finish(self):
-        if self.previous is not None and self.block.size:
-            self.maximum = max(self.maximum, self._windows(self.previous, np.cumsum(self.block)))
-        return math.sqrt(self.maximum / self.n)
-
-
-class _ModalStream:
-    """Newmark's exact recurrence, as in the fast path of :func:`bajanb.integration.newmark`,
-    run chunk by chunk with its modal state carried over.
-
-    Everything between the modal filters and the outputs is written as elementwise sums (no
-    matrix products), so each step's numbers come out bit for bit the same however the run
-    is cut into chunks. The car starts at rest at t = 0; loads act on the `loaded` DoF only.
-    """
-
-    def __init__(self, M, C, K, dt, loaded):
-        modes = modal_recurrence(M, C, K, dt)
-        if modes is None:
-            raise ValueError(
-                "the Newmark step matrix is nearly defective; use bajanb.integration.newmark"
-            )
-        self.lam, self.back = modes.eigenvalues, modes.back
-        self.now, self.next = modes.now[:, loaded], modes.next[:, loaded]
-        self.loaded = loaded
-        self.n = M.shape[0]
-        self.M_inv, self.C, self.K = np.linalg.inv(M), C, K
-        self.y = np.zeros(self.lam.size, dtype=complex)
-        self.last_load = None
-
-    def run(self, F):
-        """States (u, v, a) at the steps whose loads F (rows, shape (b, n)) are given."""
-        loads = F[:, self.loaded].T
-        if self.last_load is None:  # step 0: at rest
-            previous = np.concatenate([loads[:, :1], loads[:, :-1]], axis=1)
-        else:
-            previous = np.concatenate([self.last_load[:, None], loads[:, :-1]], axis=1)
-        y = np.empty((self.lam.size, loads.shape[1]), dtype=complex)
-        for i, root in enumerate(self.lam):
-            drive = np.zeros(loads.shape[1], dtype=complex)
-            for c in range(loads.shape[0]):
-                drive += self.now[i, c] * previous[c] + self.next[i, c] * loads[c]
-            if self.last_load is None:
-                drive[0] = 0.0  # y[0] = 0: the state at t = 0
-            y[i], _ = scipy.signal.lfilter([1.0], [1.0, -root], drive, zi=[root * self.y[i]])
-        self.y, self.last_load = y[:, -1], loads[:, -1]
-        state = np.zeros((2 * self.n, loads.shape[1]))
-        for k in range(2 * self.n):
-            for i in range(self.lam.size):
-                state[k] += (self.back[k, i] * y[i]).real
-        u, v = state[: self.n], state[self.n :]
-        a = np.zeros_like(u)
-        for k in range(self.n):
-            force = F[:, k].copy()
-            for m in range(self.n):
-                force -= self.C[k, m] * v[m] + self.K[k, m] * u[m]
-            for r in range(self.n):
-                a[r] += self.M_inv[r, k] * force
-        return u.T, v.T, a.T
 
 
 def _as_course(course_or_road_class, speed, duration):
@@ -284,7 +158,7 @@ def ride_statistics(
     suspension_rows = _links(params)[0][1:]
     design = weighting_filter(fs, "Wk")
     filter_state = weighting_state(design)
-    window = _RunningWindow(round(fs))
+    window = mtvv_state(fs, 1.0)
     lag = filter_state.history.size // 2  # the weighting's delay, in samples
     squares = np.zeros(8)
     weighted_square = weighted_fourth = peak = 0.0
@@ -292,14 +166,16 @@ def ride_statistics(
     travel = np.zeros(4)
     pulling = np.zeros(4)
     section_fourth = np.zeros(len(course.sections))
-    stream = _ModalStream(M, C, K, dt, np.arange(4, 8))
-    bar = _Progress(steps * dt, progress)
+    stream = newmark_stream(M, C, K, dt, loaded=np.arange(4, 8))
+    newmark_state = newmark_stream_state(stream)
+    bar = ProgressBar(steps * dt, progress)
     previous_x = np.empty(0)
     for first in range(0, steps, chunk_steps):
         last = min(first + chunk_steps, steps)  # steps first .. last-1
         t = np.arange(first, last) * dt
         z, z_rate, x = course_wheel_inputs(road, t, params.wheelbase)
-        u, v, a = stream.run(road_forces(params, z, z_rate))
+        forces = road_forces(params, z, z_rate)
+        u, v, a, newmark_state = newmark_chunk(forces, stream, newmark_state)
         squares += np.sum(a**2, axis=0)
         travel = np.maximum(travel, np.abs(u @ suspension_rows.T).max(axis=0))
         pulling += np.sum(tire_forces(params, u, v, z, z_rate) < 0, axis=0)
@@ -318,7 +194,7 @@ def ride_statistics(
         )
         peak = max(peak, float(np.abs(weighted).max(initial=0.0)))
         weighted_count += weighted.size
-        window.add(weighted**2)
+        window = mtvv_chunk(weighted, window)
         bar.update(last * dt)
     seat_rms = math.sqrt(weighted_square / weighted_count)
     seat_vdv = (weighted_fourth * dt) ** 0.25
@@ -332,7 +208,7 @@ def ride_statistics(
         rms_acceleration=np.sqrt(squares / steps),
         seat_weighted_rms=seat_rms,
         seat_vdv=seat_vdv,
-        seat_mtvv=window.finish(),
+        seat_mtvv=mtvv_value(window),
         seat_crest_factor=peak / seat_rms,
         max_suspension_travel=travel,
         contact_loss_fraction=pulling / steps,

@@ -319,3 +319,219 @@ def newmark(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5, method="fast
         block_acceleration += F[first:last] @ M_inv_T
     u, v, a = state[:, :n], state[:, n:], acceleration
     return u, v, a
+
+
+# --- streaming: the exact recurrence run chunk by chunk (moved from bajanb.endurance) ---
+
+
+class NewmarkStream(NamedTuple):
+    """What :func:`newmark_chunk` needs of the system: its Newmark step diagonalised.
+
+    Built by :func:`newmark_stream`; the counterpart of :class:`bajanb.comfort.DigitalWeighting`
+    for :func:`bajanb.comfort.weight_chunk`.
+
+    Attributes
+    ----------
+    eigenvalues : ndarray of complex, shape (m,)
+        Kept eigenvalues lambda of the step matrix A (see :class:`ModalRecurrence`).
+    back : ndarray of complex, shape (2n, m)
+        x = (u, v) = Re(back @ y).
+    now, next : ndarray of complex, shape (m, l)
+        Load columns of the `loaded` DoF: y[j+1] = lambda y[j] + now F[j] + next F[j+1].
+    projection : ndarray of complex, shape (m, 2n)
+        y = projection @ x.
+    loaded : ndarray of int, shape (l,)
+        The DoF that may carry a load.
+    M_inv, C, K : ndarray, shape (n, n)
+        Inverse mass (1/kg), damping (N s/m) and stiffness (N/m) matrices, for the
+        equilibrium a = M^-1 (F - C v - K u).
+    """
+
+    eigenvalues: np.ndarray
+    back: np.ndarray
+    now: np.ndarray
+    next: np.ndarray
+    projection: np.ndarray
+    loaded: np.ndarray
+    M_inv: np.ndarray
+    C: np.ndarray
+    K: np.ndarray
+
+
+class NewmarkStreamState(NamedTuple):
+    """What :func:`newmark_chunk` carries from one chunk to the next.
+
+    Attributes
+    ----------
+    modal : ndarray of complex, shape (m,)
+        Modal state y at the last step fed (before the first chunk: y at t = 0).
+    last_load : ndarray, shape (l,) or None
+        Load on the `loaded` DoF at the last step fed, N; None before the first chunk.
+    """
+
+    modal: np.ndarray
+    last_load: np.ndarray | None
+
+
+def newmark_stream(M, C, K, dt, loaded=None, beta=0.25, gamma=0.5):
+    """Prepare Newmark's exact recurrence (the fast path of :func:`newmark`) for streaming.
+
+    Parameters
+    ----------
+    M, C, K : ndarray, shape (n, n)
+        Mass (kg), damping (N s/m) and stiffness (N/m) matrices, as in :func:`newmark`.
+    dt : float
+        Time step in s.
+    loaded : sequence of int, optional
+        The DoF that carry a load (the wheels, 4..7, for the full car); every DoF by
+        default. Fewer loaded DoF make each chunk cheaper.
+    beta, gamma : float, optional
+        Newmark parameters (average acceleration by default).
+
+    Returns
+    -------
+    NewmarkStream
+
+    Raises
+    ------
+    ValueError
+        When the step matrix is nearly defective (eigenvector condition number above
+        1e5, e.g. exact critical damping): use :func:`newmark` (it falls back to the
+        textbook loop).
+    """
+    M, C, K, _, dt, _, _ = _check_system(
+        M, C, K, np.zeros((1, len(M))), dt, None, None, beta, gamma
+    )
+    n = M.shape[0]
+    loaded = np.arange(n) if loaded is None else np.asarray(loaded, dtype=int)
+    if loaded.ndim != 1 or loaded.size == 0 or np.any((loaded < 0) | (loaded >= n)):
+        raise ValueError(f"loaded must be a non-empty sequence of DoF indices 0..{n - 1}")
+    if np.unique(loaded).size != loaded.size:
+        raise ValueError("loaded must not repeat a DoF")
+    modes = modal_recurrence(M, C, K, dt, beta, gamma)
+    if modes is None:
+        raise ValueError(
+            "the Newmark step matrix is nearly defective; use bajanb.integration.newmark"
+        )
+    return NewmarkStream(
+        modes.eigenvalues,
+        modes.back,
+        modes.now[:, loaded],
+        modes.next[:, loaded],
+        modes.projection,
+        loaded,
+        np.linalg.inv(M),
+        C,
+        K,
+    )
+
+
+def newmark_stream_state(stream, u0=None, v0=None):
+    """The state of a :class:`NewmarkStream` at t = 0, for the first :func:`newmark_chunk`.
+
+    Parameters
+    ----------
+    stream : NewmarkStream
+    u0, v0 : ndarray, shape (n,), optional
+        Initial displacement and velocity (m, m/s or rad, rad/s); at rest by default.
+
+    Returns
+    -------
+    NewmarkStreamState
+    """
+    n = stream.M_inv.shape[0]
+    initial = []
+    for name, value in (("u0", u0), ("v0", v0)):
+        value = np.zeros(n) if value is None else np.asarray(value, dtype=float)
+        if value.shape != (n,) or not np.all(np.isfinite(value)):
+            raise ValueError(f"{name} must be finite with shape ({n},), got shape {value.shape}")
+        initial.append(value)
+    return NewmarkStreamState(stream.projection @ np.concatenate(initial), None)
+
+
+def newmark_chunk(F, stream, state):
+    """Newmark integration chunk by chunk: the streaming form of :func:`newmark`.
+
+    The first chunk starts at t = 0 (its first row is the initial state, with the
+    acceleration from equilibrium, as in :func:`newmark`); each next chunk continues
+    with the step after the last one fed. Everything after the modal filters is written
+    as elementwise sums (no matrix products), so each step's numbers come out bit for
+    bit the same however the run is cut into chunks, and memory is that of one chunk.
+
+    Parameters
+    ----------
+    F : ndarray, shape (b, n)
+        Loads at the next b steps, N (N m for rotations); zero off ``stream.loaded``.
+    stream : NewmarkStream
+        From :func:`newmark_stream`.
+    state : NewmarkStreamState
+        From :func:`newmark_stream_state` or the previous call.
+
+    Returns
+    -------
+    u, v, a : ndarray, shape (b, n)
+        Displacement, velocity and acceleration at those steps (m, m/s, m/s^2; rad for
+        rotations).
+    state : NewmarkStreamState
+        To pass with the next chunk.
+
+    Examples
+    --------
+    Three uneven chunks give the one-shot :func:`newmark` to rounding:
+
+    >>> M, C, K = np.diag([1.0, 2.0]), np.array([[3.0, -1.0], [-1.0, 1.0]]), np.diag([400.0, 90.0])
+    >>> F = np.random.default_rng(0).standard_normal((5000, 2))
+    >>> stream = newmark_stream(M, C, K, 1e-3)
+    >>> state, pieces = newmark_stream_state(stream), []
+    >>> for rows in (slice(0, 1234), slice(1234, 1235), slice(1235, 5000)):
+    ...     *response, state = newmark_chunk(F[rows], stream, state)
+    ...     pieces.append(response)
+    >>> whole = newmark(M, C, K, F, 1e-3)
+    >>> all(np.abs(np.concatenate([p[i] for p in pieces]) - whole[i]).max()
+    ...     < 1e-12 * np.abs(whole[i]).max() for i in range(3))
+    True
+    """
+    if not isinstance(stream, NewmarkStream):
+        raise TypeError(f"stream must be a NewmarkStream, got {type(stream).__name__}")
+    if not isinstance(state, NewmarkStreamState):
+        raise TypeError(f"state must be a NewmarkStreamState, got {type(state).__name__}")
+    n = stream.M_inv.shape[0]
+    F = np.asarray(F, dtype=float)
+    if F.ndim != 2 or F.shape[1] != n or F.shape[0] < 1:
+        raise ValueError(f"F must have shape (b, {n}) with b >= 1, got {F.shape}")
+    if not np.all(np.isfinite(F)):
+        raise ValueError("F must be finite")
+    if stream.loaded.size < n:
+        free = np.setdiff1d(np.arange(n), stream.loaded)
+        if np.any(F[:, free]):
+            raise ValueError(f"F must be zero on the DoF not in stream.loaded ({free.tolist()})")
+    lam, back, M_inv, C, K = stream.eigenvalues, stream.back, stream.M_inv, stream.C, stream.K
+    loads = F[:, stream.loaded].T
+    start = state.last_load is None
+    if start:  # step 0 is the initial state
+        previous = np.concatenate([loads[:, :1], loads[:, :-1]], axis=1)
+    else:
+        previous = np.concatenate([state.last_load[:, None], loads[:, :-1]], axis=1)
+    y = np.empty((lam.size, loads.shape[1]), dtype=complex)
+    for i, root in enumerate(lam):
+        drive = np.zeros(loads.shape[1], dtype=complex)
+        for c in range(loads.shape[0]):
+            drive += stream.now[i, c] * previous[c] + stream.next[i, c] * loads[c]
+        if start:  # y[0] is the initial modal state
+            drive[0], carried = state.modal[i], 0.0
+        else:
+            carried = root * state.modal[i]
+        y[i], _ = scipy.signal.lfilter([1.0], [1.0, -root], drive, zi=[carried])
+    x = np.zeros((2 * n, loads.shape[1]))
+    for k in range(2 * n):
+        for i in range(lam.size):
+            x[k] += (back[k, i] * y[i]).real
+    u, v = x[:n], x[n:]
+    a = np.zeros_like(u)
+    for k in range(n):  # equilibrium a = M^-1 (F - C v - K u), as elementwise sums
+        force = F[:, k].copy()
+        for m in range(n):
+            force -= C[k, m] * v[m] + K[k, m] * u[m]
+        for r in range(n):
+            a[r] += M_inv[r, k] * force
+    return u.T, v.T, a.T, NewmarkStreamState(y[:, -1], loads[:, -1])

@@ -91,17 +91,89 @@ def test_chunking_does_not_change_the_answer():
 
 def test_streamed_newmark_equals_the_fast_path():
     from bajanb import matrices, newmark, road_forces, road_profile, wheel_inputs
-    from bajanb.endurance import _ModalStream
+    from bajanb.integration import newmark_chunk, newmark_stream, newmark_stream_state
 
     M, C, K = matrices()
     profile = road_profile("H", 10.0, 20.0, 1e-3, seed=0)
     F = road_forces(BAJA, *wheel_inputs(profile, BAJA.wheelbase))
     reference = newmark(M, C, K, F, 1e-3)
-    stream = _ModalStream(M, C, K, 1e-3, np.arange(4, 8))
-    chunks = [stream.run(F[a:b]) for a, b in ((0, 6000), (6000, 6001), (6001, 20000))]
+    stream = newmark_stream(M, C, K, 1e-3, loaded=np.arange(4, 8))
+    state, chunks = newmark_stream_state(stream), []
+    for a, b in ((0, 6000), (6000, 6001), (6001, 20000)):
+        *response, state = newmark_chunk(F[a:b], stream, state)
+        chunks.append(response)
     for i, expected in enumerate(reference):
         streamed = np.concatenate([chunk[i] for chunk in chunks])
         assert np.abs(streamed - expected).max() < 1e-12 * np.abs(expected).max()
+
+
+def test_streamed_newmark_is_bit_for_bit_whatever_the_chunks():
+    from bajanb import matrices, road_forces, road_profile, wheel_inputs
+    from bajanb.integration import newmark_chunk, newmark_stream, newmark_stream_state
+
+    M, C, K = matrices()
+    profile = road_profile("F", 8.0, 5.0, 1e-3, seed=3)
+    F = road_forces(BAJA, *wheel_inputs(profile, BAJA.wheelbase))
+    stream = newmark_stream(M, C, K, 1e-3, loaded=np.arange(4, 8))
+    whole = newmark_chunk(F, stream, newmark_stream_state(stream))[:3]
+    state, pieces = newmark_stream_state(stream), []
+    for rows in np.array_split(np.arange(F.shape[0]), 7):
+        *response, state = newmark_chunk(F[rows], stream, state)
+        pieces.append(response)
+    for i in range(3):
+        assert np.array_equal(np.concatenate([p[i] for p in pieces]), whole[i])
+
+
+def test_streamed_newmark_from_an_initial_state():
+    from bajanb import matrices, newmark
+    from bajanb.integration import newmark_chunk, newmark_stream, newmark_stream_state
+
+    M, C, K = matrices()
+    u0, v0 = np.linspace(-0.02, 0.03, 8), np.linspace(0.1, -0.2, 8)
+    F = np.zeros((3000, 8))
+    F[:, 4:] = np.random.default_rng(5).standard_normal((3000, 4)) * 100.0
+    reference = newmark(M, C, K, F, 1e-3, u0=u0, v0=v0)
+    stream = newmark_stream(M, C, K, 1e-3, loaded=[4, 5, 6, 7])
+    first = newmark_chunk(F[:1000], stream, newmark_stream_state(stream, u0, v0))
+    second = newmark_chunk(F[1000:], stream, first[3])
+    for i, expected in enumerate(reference):
+        streamed = np.concatenate([first[i], second[i]])
+        assert np.abs(streamed - expected).max() < 1e-12 * np.abs(expected).max()
+
+
+def test_streamed_newmark_bad_input():
+    from bajanb import matrices
+    from bajanb.integration import newmark_chunk, newmark_stream, newmark_stream_state
+
+    M, C, K = matrices()
+    stream = newmark_stream(M, C, K, 1e-3, loaded=[4, 5, 6, 7])
+    state = newmark_stream_state(stream)
+    with pytest.raises(ValueError, match="F must be zero"):
+        newmark_chunk(np.ones((10, 8)), stream, state)  # a load on the seat, not streamed
+    with pytest.raises(ValueError, match="F must have shape"):
+        newmark_chunk(np.zeros((10, 7)), stream, state)
+    with pytest.raises(ValueError, match="loaded"):
+        newmark_stream(M, C, K, 1e-3, loaded=[8])
+    with pytest.raises(ValueError, match="u0"):
+        newmark_stream_state(stream, u0=np.zeros(3))
+    with pytest.raises(TypeError, match="state"):
+        newmark_chunk(np.zeros((10, 8)), stream, None)
+
+
+def test_streamed_mtvv_is_bit_for_bit_whatever_the_chunks():
+    from bajanb.comfort import mtvv, mtvv_chunk, mtvv_state, mtvv_value
+
+    a_w = np.random.default_rng(4).standard_normal(12_345) * np.linspace(0.2, 3.0, 12_345)
+    values = []
+    for cuts in ([], [1], [999, 1000, 1001], list(range(777, 12_345, 777))):
+        state = mtvv_state(1000.0)
+        for piece in np.split(a_w, cuts):
+            state = mtvv_chunk(piece, state)
+        values.append(mtvv_value(state))
+    assert all(value == values[0] for value in values)
+    assert values[0] == pytest.approx(mtvv(a_w, 1000.0), rel=1e-12)
+    with pytest.raises(ValueError, match="fewer than one window"):
+        mtvv_value(mtvv_chunk(np.ones(999), mtvv_state(1000.0)))
 
 
 def test_course_statistics_and_section_doses():
