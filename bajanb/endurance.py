@@ -15,8 +15,10 @@ Only sums, maxima and the last second of the weighted signal are kept.
 
 from __future__ import annotations
 
+import inspect
 import math
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -32,9 +34,20 @@ from .comfort import (
     weighting_state,
 )
 from .course import Course, Section, course_road, course_wheel_inputs, section_at
-from .fullcar import BAJA, FullCarParameters, _links, matrices, road_forces, tire_forces
+from .fullcar import (
+    BAJA,
+    FullCarParameters,
+    _links,
+    matrices,
+    road_forces,
+    static_wheel_loads,
+    tire_damping,
+    tire_forces,
+    tire_stiffness,
+)
 from .integration import newmark_chunk, newmark_stream, newmark_stream_state
 from .progress import ProgressBar
+from .wheelhop import BumpStops, newmark_contact
 
 STATIONARY_LAP_MAX = 20_000.0
 """Longest lap (m) synthesised for a single road class; longer runs repeat it."""
@@ -55,7 +68,9 @@ class RideStatistics:
     max_suspension_travel : ndarray, shape (4,)
         Largest |suspension deflection| per corner FR, FL, RL, RR, m.
     contact_loss_fraction : ndarray, shape (4,)
-        Share of time each linear tire would have to pull (total force below zero).
+        Per wheel FR, FL, RL, RR: with linear tires, the share of time each tire would
+        have to pull (total force below zero); with unilateral tires, the share of time
+        the wheel is off the ground (the same as `airborne_fraction`).
     comfort_reaction : tuple of str
         ISO 2631-1 Annex C for `seat_weighted_rms`.
     equivalent_8h_rms : float
@@ -64,6 +79,11 @@ class RideStatistics:
         Annex B caution zone by r.m.s. (for the duration) and by VDV.
     section_dose : dict of str to float
         Share of the seat's fourth-power dose (VDV^4) collected in each course section.
+    tire_contact : {"linear", "unilateral"}
+        The tire model of the run.
+    airborne_fraction : ndarray, shape (4,) or None
+        Unilateral tires only: share of time each wheel FR, FL, RL, RR is off the ground
+        (tire force zero); None for linear tires, which never leave the ground.
     """
 
     duration: float
@@ -79,6 +99,8 @@ class RideStatistics:
     health_guidance_rms: str
     health_guidance_vdv: str
     section_dose: dict
+    tire_contact: str = "linear"
+    airborne_fraction: np.ndarray | None = None
 
 
 def _as_course(course_or_road_class, speed, duration):
@@ -94,6 +116,109 @@ def _as_course(course_or_road_class, speed, duration):
     return Course((Section("road", course_or_road_class, length, float(speed)),), transition=0.0)
 
 
+_SET_BY_RIDE_STATISTICS = (
+    "M",
+    "C",
+    "K",
+    "dt",
+    "tire_dof",
+    "tire_stiffness",
+    "tire_damping",
+    "static_load",
+    "z",
+    "z_rate",
+    "u0",
+    "v0",
+    "stop_rows",
+    "stops",
+)
+"""Arguments of :func:`bajanb.wheelhop.newmark_contact` that `ride_statistics` fills in itself."""
+
+
+def _check_contact_options(tire_contact, bump_stops, contact_options):
+    if tire_contact not in ("linear", "unilateral"):
+        raise ValueError(f"tire_contact must be 'linear' or 'unilateral', got {tire_contact!r}")
+    if bump_stops is not None and not isinstance(bump_stops, BumpStops):
+        raise TypeError(f"bump_stops must be a BumpStops or None, got {type(bump_stops).__name__}")
+    if tire_contact == "linear":
+        if bump_stops is not None:
+            raise ValueError(
+                "bump_stops need tire_contact='unilateral' (the linear model has none)"
+            )
+        if contact_options:
+            raise ValueError(
+                f"{', '.join(sorted(contact_options))}: contact solver options need "
+                "tire_contact='unilateral'"
+            )
+        return
+    accepted = inspect.signature(newmark_contact).parameters
+    takes_any = any(p.kind is inspect.Parameter.VAR_KEYWORD for p in accepted.values())
+    for name in contact_options:
+        if name in _SET_BY_RIDE_STATISTICS:
+            raise TypeError(f"{name} is set by ride_statistics; it cannot be a contact option")
+        if name not in accepted and not takes_any:
+            raise TypeError(f"{name} is not an argument of bajanb.wheelhop.newmark_contact")
+
+
+def _linear_chunks(params, road, steps, chunk_steps, dt):
+    """(u, a, off, x) chunk by chunk: the glued-tire car, by the streamed exact recurrence.
+
+    `off` marks the steps (rows) where each tire would have to pull.
+    """
+    M, C, K = matrices(params)
+    stream = newmark_stream(M, C, K, dt, loaded=np.arange(4, 8))
+    state = newmark_stream_state(stream)
+    for first in range(0, steps, chunk_steps):
+        t = np.arange(first, min(first + chunk_steps, steps)) * dt
+        z, z_rate, x = course_wheel_inputs(road, t, params.wheelbase)
+        u, v, a, state = newmark_chunk(road_forces(params, z, z_rate), stream, state)
+        yield u, a, tire_forces(params, u, v, z, z_rate) < 0, x
+
+
+def _unilateral_chunks(params, road, steps, chunk_steps, dt, bump_stops, contact_options):
+    """(u, a, off, x) chunk by chunk: tires that only push, by the Newton Newmark.
+
+    Each chunk restarts :func:`bajanb.wheelhop.newmark_contact` from the last step of
+    the one before (its u and v; its a is the equilibrium acceleration there, which the
+    solver recomputes), so that step is solved once and the chunks join without a gap.
+    `off` marks the steps where each wheel is off the ground.
+    """
+    M, C, K = matrices(params)
+    stiffness, damping = tire_stiffness(params), tire_damping(params)
+    wheels = np.arange(4, 8)
+    structure_K, structure_C = K.copy(), C.copy()  # the car without its tires
+    structure_K[wheels, wheels] -= stiffness
+    structure_C[wheels, wheels] -= damping
+    static_load = static_wheel_loads(params)
+    stop_rows = _links(params)[0][1:]
+    u0 = v0 = None
+    for first in range(0, steps, chunk_steps):
+        # from the second chunk on, start at the previous chunk's last step
+        start = max(first - 1, 0)
+        t = np.arange(start, min(first + chunk_steps, steps)) * dt
+        z, z_rate, x = course_wheel_inputs(road, t, params.wheelbase)
+        u, v, a, force = newmark_contact(
+            M,
+            structure_C,
+            structure_K,
+            dt,
+            wheels,
+            stiffness,
+            damping,
+            static_load,
+            z,
+            z_rate,
+            u0=u0,
+            v0=v0,
+            stop_rows=stop_rows,
+            stops=bump_stops,
+            **contact_options,
+        )
+        u0, v0 = u[-1].copy(), v[-1].copy()
+        new = slice(first - start, None)  # the steps this chunk adds
+        yield u[new], a[new], force[new] <= 0, x[new]
+
+
 def ride_statistics(
     course_or_road_class,
     speed=None,
@@ -103,6 +228,9 @@ def ride_statistics(
     seed=0,
     chunk=60.0,
     progress=False,
+    tire_contact: Literal["linear", "unilateral"] = "linear",
+    bump_stops=None,
+    **contact_options,
 ):
     """Ride statistics of a long run, simulated in chunks at bounded memory.
 
@@ -120,13 +248,44 @@ def ride_statistics(
     seed : int, optional
         Road seed.
     chunk : float, optional
-        Chunk length in s, a whole number of steps.
+        Chunk length in s, a whole number of steps. Memory grows with it, not with
+        `duration`.
     progress : bool, optional
         Show a progress bar (ipywidgets in a notebook, text on a terminal).
+    tire_contact : {"linear", "unilateral"}, optional
+        "linear" is the paper's glued tire, run by the streamed exact recurrence
+        (:func:`bajanb.integration.newmark_chunk`); every step is bit for bit the same
+        whatever `chunk`. "unilateral" lets the wheels leave the ground (and engage
+        `bump_stops`): :func:`bajanb.wheelhop.newmark_contact`, its event-driven fast
+        path by default, chunk by chunk with the state carried over.
+    bump_stops : BumpStops or None, optional
+        Bump stops on the four suspensions (unilateral tires only).
+    **contact_options
+        Unilateral tires only: further keyword arguments of
+        :func:`bajanb.wheelhop.newmark_contact`, passed on unchanged to every chunk
+        (e.g. ``method``, ``tolerance``, ``max_iterations``, and whatever force laws
+        that solver accepts). The arguments ride_statistics fills in itself (matrices,
+        tires, road, initial state, stops) are refused.
 
     Returns
     -------
     RideStatistics
+        With `airborne_fraction` per wheel for unilateral tires.
+
+    Raises
+    ------
+    ValueError, TypeError
+        Naming the offending argument.
+    bajanb.wheelhop.ConvergenceError
+        When Newton-Raphson fails (unilateral tires), naming the step of the chunk.
+
+    Notes
+    -----
+    A hopping car is sensitive to rounding (see :mod:`bajanb.wheelhop`): with unilateral
+    tires, runs cut into different chunks part after a few seconds, so they agree in
+    their statistics, not step for step; the tests ask a_w, VDV and the airborne share
+    to agree within 1 % between chunk lengths. The linear model's steps do not depend
+    on the chunking at all.
 
     Examples
     --------
@@ -137,9 +296,19 @@ def ride_statistics(
     >>> expected = acceleration_rms("C", 10.0, curve="Wk")[0]
     >>> bool(abs(stats.seat_weighted_rms / expected - 1) < 0.05), stats.comfort_reaction
     (True, ('fairly uncomfortable',))
+
+    On class C no wheel leaves the ground, so unilateral tires give the linear answer:
+
+    >>> hop = ride_statistics("C", speed=10.0, duration=120.0, chunk=7.0,
+    ...                       tire_contact="unilateral")
+    >>> hop.airborne_fraction.tolist()
+    [0.0, 0.0, 0.0, 0.0]
+    >>> bool(abs(hop.seat_weighted_rms / stats.seat_weighted_rms - 1) < 1e-6)
+    True
     """
     if not isinstance(params, FullCarParameters):
         raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
+    _check_contact_options(tire_contact, bump_stops, contact_options)
     for name, value in (("duration", duration), ("dt", dt), ("chunk", chunk)):
         if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
             raise ValueError(f"{name} must be finite and > 0 s, got {value!r}")
@@ -153,32 +322,37 @@ def ride_statistics(
     fs = 1.0 / dt
     if 2.83 * course.top_speed >= fs / 2:
         raise ValueError(f"dt is too coarse: use dt < {1 / (2 * 2.83 * course.top_speed):.4g} s")
-    road = course_road(course, seed)
-    M, C, K = matrices(params)
-    suspension_rows = _links(params)[0][1:]
     design = weighting_filter(fs, "Wk")
     filter_state = weighting_state(design)
-    window = mtvv_state(fs, 1.0)
     lag = filter_state.history.size // 2  # the weighting's delay, in samples
+    window = mtvv_state(fs, 1.0)
+    if steps - lag < window.samples:
+        raise ValueError(
+            f"duration must cover the 1 s MTVV window after the weighting's {lag}-sample "
+            f"lag, got {duration} s"
+        )
+    road = course_road(course, seed)
+    suspension_rows = _links(params)[0][1:]
     squares = np.zeros(8)
     weighted_square = weighted_fourth = peak = 0.0
     weighted_count = 0
     travel = np.zeros(4)
-    pulling = np.zeros(4)
+    off = np.zeros(4)
     section_fourth = np.zeros(len(course.sections))
-    stream = newmark_stream(M, C, K, dt, loaded=np.arange(4, 8))
-    newmark_state = newmark_stream_state(stream)
     bar = ProgressBar(steps * dt, progress)
     previous_x = np.empty(0)
-    for first in range(0, steps, chunk_steps):
-        last = min(first + chunk_steps, steps)  # steps first .. last-1
-        t = np.arange(first, last) * dt
-        z, z_rate, x = course_wheel_inputs(road, t, params.wheelbase)
-        forces = road_forces(params, z, z_rate)
-        u, v, a, newmark_state = newmark_chunk(forces, stream, newmark_state)
+    if tire_contact == "linear":
+        chunks = _linear_chunks(params, road, steps, chunk_steps, dt)
+    else:
+        chunks = _unilateral_chunks(
+            params, road, steps, chunk_steps, dt, bump_stops, contact_options
+        )
+    done = 0
+    for u, a, off_ground, x in chunks:
+        first, done = done, done + u.shape[0]
         squares += np.sum(a**2, axis=0)
         travel = np.maximum(travel, np.abs(u @ suspension_rows.T).max(axis=0))
-        pulling += np.sum(tire_forces(params, u, v, z, z_rate) < 0, axis=0)
+        off += np.sum(off_ground, axis=0)
         weighted, filter_state = weight_chunk(a[:, 0], design, filter_state)
         # the weighting lags by `lag` samples: drop its start-up, attribute doses by x
         positions = np.concatenate([previous_x, x])
@@ -195,7 +369,7 @@ def ride_statistics(
         peak = max(peak, float(np.abs(weighted).max(initial=0.0)))
         weighted_count += weighted.size
         window = mtvv_chunk(weighted, window)
-        bar.update(last * dt)
+        bar.update(done * dt)
     seat_rms = math.sqrt(weighted_square / weighted_count)
     seat_vdv = (weighted_fourth * dt) ** 0.25
     total = steps * dt
@@ -211,10 +385,12 @@ def ride_statistics(
         seat_mtvv=mtvv_value(window),
         seat_crest_factor=peak / seat_rms,
         max_suspension_travel=travel,
-        contact_loss_fraction=pulling / steps,
+        contact_loss_fraction=off / steps,
         comfort_reaction=comfort_reaction(seat_rms),
         equivalent_8h_rms=equivalent_rms(seat_rms, total),
         health_guidance_rms=health_guidance(a_w=seat_rms, duration=total),
         health_guidance_vdv=health_guidance(vdv_value=seat_vdv),
         section_dose=dose,
+        tire_contact=tire_contact,
+        airborne_fraction=None if tire_contact == "linear" else off / steps,
     )

@@ -160,34 +160,61 @@ def bench_wheelhop(quick):
     ]
 
 
+ENDURANCE_CHILD = """
+import resource, time
+from bajanb.course import BAJA_ENDURANCE_LAP
+from bajanb.endurance import ride_statistics
+start, cpu = time.perf_counter(), time.process_time()
+stats = ride_statistics(BAJA_ENDURANCE_LAP, duration={duration}, dt=1e-3, chunk=60.0,
+                        tire_contact={tire_contact!r})
+wall, cpu = time.perf_counter() - start, time.process_time() - cpu
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+# ru_maxrss survives fork + exec (it would report this parent's peak); VmHWM is
+# the high-water mark of the child's own address space
+for line in open('/proc/self/status'):
+    if line.startswith('VmHWM:'):
+        peak = int(line.split()[1])
+air = stats.airborne_fraction
+print(wall, cpu, peak, stats.seat_weighted_rms, stats.seat_vdv, -1.0 if air is None else air.max())
+"""
+
+
 def bench_endurance(quick):
+    """The 4-hour race on the example lap, glued and hopping tires, each in a fresh child.
+
+    The child runs with one BLAS thread: the solvers multiply 8x8 to 24x24 matrices,
+    where a second thread only spins (on a shared 2-core machine it doubles the CPU
+    time of the unilateral run). Wall and CPU time are both reported: on a loaded
+    machine the wall time measures the neighbours too.
+    """
     duration = 600.0 if quick else 4 * 3600.0
-    code = (
-        "import resource, time\n"
-        "from bajanb.course import BAJA_ENDURANCE_LAP\n"
-        "from bajanb.endurance import ride_statistics\n"
-        "start = time.perf_counter()\n"
-        f"ride_statistics(BAJA_ENDURANCE_LAP, duration={duration}, dt=1e-3, chunk=60.0)\n"
-        "peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss\n"
-        # ru_maxrss survives fork + exec (it would report this parent's peak); VmHWM is
-        # the high-water mark of the child's own address space
-        "for line in open('/proc/self/status'):\n"
-        "    if line.startswith('VmHWM:'):\n"
-        "        peak = int(line.split()[1])\n"
-        "print(time.perf_counter() - start, peak)\n"
-    )
-    out = subprocess.run(
-        [sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True, text=True
-    ).stdout.split()
-    seconds, peak_kib = float(out[0]), float(out[1])
-    return [
-        (
-            f"ride_statistics, example lap, {duration / 60:g} min at 1 kHz",
-            seconds,
-            "target < 60 s (240 min)",
-        ),
-        ("peak resident memory of that run (MiB)", peak_kib / 1024, "target < 1536 MiB"),
-    ]
+    environment = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
+    rows = []
+    for tire_contact in ("linear", "unilateral"):
+        code = ENDURANCE_CHILD.format(duration=duration, tire_contact=tire_contact)
+        out = subprocess.run(
+            [sys.executable, "-c", code],
+            cwd=ROOT,
+            env=environment,
+            check=True,
+            capture_output=True,
+            text=True,
+        ).stdout.split()
+        seconds, cpu, peak_kib, a_w, vdv, airborne = map(float, out)
+        result = f"a_w {a_w:.2f} m/s^2, VDV {vdv:.1f} m/s^1.75"
+        if airborne >= 0:
+            result += f", most airborne wheel {100 * airborne:.1f} % of the time"
+        rows += [
+            (
+                f"ride_statistics, example lap, {duration / 60:g} min at 1 kHz, "
+                f"{tire_contact} tires (1 BLAS thread)",
+                seconds,
+                f"target < 60 s (240 min); {result}",
+            ),
+            ("  CPU time of that run", cpu, ""),
+            ("peak resident memory of that run (MiB)", peak_kib / 1024, "target < 1536 MiB"),
+        ]
+    return rows
 
 
 def bench_notebooks(quick):
@@ -263,6 +290,11 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="small sizes, for CI")
     parser.add_argument("--output", type=Path, default=None, help="markdown file to write")
+    parser.add_argument(
+        "--only",
+        default=None,
+        help="run one benchmark, e.g. --only endurance (prints, writes only with --output)",
+    )
     args = parser.parse_args(argv)
     rows = []
     benches = (
@@ -275,6 +307,10 @@ def main(argv=None):
         bench_endurance,
         bench_notebooks,
     )
+    if args.only is not None:
+        benches = [bench for bench in benches if bench.__name__ == f"bench_{args.only}"]
+        if not benches:
+            parser.error(f"--only: no benchmark named {args.only!r}")
     for bench in benches:
         rows += bench(args.quick)
     lines = [
@@ -296,7 +332,8 @@ def main(argv=None):
         lines.append(f"| {name} | {shown} | {note} |")
     text = "\n".join(lines) + "\n"
     print(text)
-    output = args.output or (None if args.quick else ROOT / "benchmarks" / "RESULTS.md")
+    default = None if args.quick or args.only else ROOT / "benchmarks" / "RESULTS.md"
+    output = args.output or default
     if output is not None:
         output.write_text(text)
     return 0

@@ -5,7 +5,7 @@ import tracemalloc
 import numpy as np
 import pytest
 
-from bajanb import BAJA
+from bajanb import BAJA, BumpStops, ConvergenceError
 from bajanb.comfort import weight, weight_chunk, weighting_filter, weighting_state
 from bajanb.course import (
     BAJA_ENDURANCE_LAP,
@@ -18,6 +18,10 @@ from bajanb.course import (
 from bajanb.endurance import ride_statistics
 
 SHORT = Course((Section("smooth", "B", 60.0, 12.0), Section("rough", "F", 40.0, 6.0)))
+ROUGH = Course(
+    (Section("rock garden", "F", 80.0, 10 / 3.6), Section("whoops", "G", 60.0, 15 / 3.6))
+)
+"""The example lap's two hopping sections: the wheels are off the ground 15 to 25 % of the time."""
 
 
 def test_lap_geometry():
@@ -209,6 +213,108 @@ def test_streaming_weighting_equals_whole_signal_weighting():
     lag = 8
     settled = slice(10_000, None)  # after the two start-ups have died away
     assert np.abs(streamed[lag:][settled] - whole[:-lag][settled]).max() < 1e-9
+
+
+def test_unilateral_chunk_lengths_agree_in_the_statistics():
+    runs = [
+        ride_statistics(ROUGH, duration=60.0, chunk=chunk, tire_contact="unilateral")
+        for chunk in (60.0, 7.0, 1.5)
+    ]
+    assert runs[0].airborne_fraction.min() > 0.1  # a race with real wheel hop
+    for run in runs[1:]:
+        for name in ("seat_weighted_rms", "seat_vdv", "seat_mtvv"):
+            assert getattr(run, name) == pytest.approx(getattr(runs[0], name), rel=0.01), name
+        assert np.allclose(run.airborne_fraction, runs[0].airborne_fraction, rtol=0.01)
+        assert np.array_equal(run.contact_loss_fraction, run.airborne_fraction)
+
+
+def test_unilateral_chunks_join_without_a_gap():
+    # over 4 s the trajectories of a hopping car have not parted yet: chunks of 0.5 s
+    # must then give the one-chunk run to rounding, every step counted once
+    whole = ride_statistics(ROUGH, duration=4.0, chunk=4.0, tire_contact="unilateral")
+    pieces = ride_statistics(ROUGH, duration=4.0, chunk=0.5, tire_contact="unilateral")
+    assert whole.airborne_fraction.min() > 0.01
+    assert np.array_equal(pieces.airborne_fraction, whole.airborne_fraction)
+    for name in ("seat_weighted_rms", "seat_vdv", "seat_mtvv", "seat_crest_factor"):
+        assert getattr(pieces, name) == pytest.approx(getattr(whole, name), rel=1e-9), name
+    assert np.allclose(pieces.rms_acceleration, whole.rms_acceleration, rtol=1e-9)
+
+
+def test_unilateral_tires_lower_the_rough_sections_dose():
+    # notebook 10: where linear tires pull, the glued model overstates the seat a_w
+    glued = ride_statistics(ROUGH, duration=60.0)
+    hopping = ride_statistics(ROUGH, duration=60.0, tire_contact="unilateral")
+    assert glued.airborne_fraction is None and hopping.tire_contact == "unilateral"
+    assert np.all(glued.contact_loss_fraction > 0.05)
+    assert hopping.seat_weighted_rms < glued.seat_weighted_rms
+    # a wheel in the air carries no tire force, so it is off the ground longer than a
+    # linear tire pulls (it falls back later than the linear force turns positive)
+    assert np.all(hopping.airborne_fraction > glued.contact_loss_fraction)
+
+
+def test_bump_stops_limit_the_travel():
+    free = ride_statistics(ROUGH, duration=30.0, tire_contact="unilateral")
+    stops = BumpStops(compression=0.03, extension=0.03, stiffness=2.0e5)
+    stopped = ride_statistics(ROUGH, duration=30.0, tire_contact="unilateral", bump_stops=stops)
+    assert free.max_suspension_travel.min() > 0.04
+    assert np.all(stopped.max_suspension_travel < free.max_suspension_travel)
+    # a 200 kN/m stop lets the link pass its limit only by centimetres
+    assert stopped.max_suspension_travel.max() < 0.03 + 0.02
+
+
+def test_contact_options_reach_the_solver():
+    textbook = ride_statistics(ROUGH, duration=2.0, tire_contact="unilateral", method="textbook")
+    fast = ride_statistics(ROUGH, duration=2.0, tire_contact="unilateral")
+    assert textbook.seat_weighted_rms == pytest.approx(fast.seat_weighted_rms, rel=1e-9)
+    with pytest.raises(ConvergenceError, match="step"):  # one Newton try cannot change set
+        ride_statistics(ROUGH, duration=10.0, tire_contact="unilateral", max_iterations=1)
+
+
+def test_unilateral_memory_does_not_grow_with_duration():
+    peaks = []
+    for duration in (60.0, 300.0):
+        tracemalloc.start()
+        ride_statistics(SHORT, duration=duration, chunk=30.0, tire_contact="unilateral")
+        peaks.append(tracemalloc.get_traced_memory()[1])
+        tracemalloc.stop()
+    assert peaks[1] < 1.3 * peaks[0]
+
+
+@pytest.mark.parametrize(
+    "call, error, match",
+    [
+        (
+            lambda: ride_statistics("C", 10.0, 10.0, tire_contact="glued"),
+            ValueError,
+            "tire_contact",
+        ),
+        (
+            lambda: ride_statistics("C", 10.0, 10.0, bump_stops=BumpStops()),
+            ValueError,
+            "bump_stops",
+        ),
+        (lambda: ride_statistics("C", 10.0, 10.0, method="fast"), ValueError, "method"),
+        (
+            lambda: ride_statistics("C", 10.0, 10.0, tire_contact="unilateral", bump_stops=0.1),
+            TypeError,
+            "bump_stops",
+        ),
+        (
+            lambda: ride_statistics("C", 10.0, 10.0, tire_contact="unilateral", u0=np.zeros(8)),
+            TypeError,
+            "u0",
+        ),
+        (
+            lambda: ride_statistics("C", 10.0, 10.0, tire_contact="unilateral", damper=1.0),
+            TypeError,
+            "damper",
+        ),
+        (lambda: ride_statistics("C", 10.0, 0.5), ValueError, "duration"),
+    ],
+)
+def test_bad_contact_input(call, error, match):
+    with pytest.raises(error, match=match):
+        call()
 
 
 @pytest.mark.parametrize(
