@@ -84,6 +84,8 @@ class RideStatistics:
     airborne_fraction : ndarray, shape (4,) or None
         Unilateral tires only: share of time each wheel FR, FL, RL, RR is off the ground
         (tire force zero); None for linear tires, which never leave the ground.
+    section_weighted_rms : dict of str to float
+        The seat's a_w (Wk, m/s^2) over the time spent in each course section.
     """
 
     duration: float
@@ -101,6 +103,7 @@ class RideStatistics:
     section_dose: dict
     tire_contact: str = "linear"
     airborne_fraction: np.ndarray | None = None
+    section_weighted_rms: dict | None = None
 
 
 def _as_course(course_or_road_class, speed, duration):
@@ -339,6 +342,8 @@ def ride_statistics(
     travel = np.zeros(4)
     off = np.zeros(4)
     section_fourth = np.zeros(len(course.sections))
+    section_square = np.zeros(len(course.sections))
+    section_count = np.zeros(len(course.sections))
     bar = ProgressBar(steps * dt, progress)
     previous_x = np.empty(0)
     if tire_contact == "linear":
@@ -363,9 +368,10 @@ def ride_statistics(
         weighted_square += float(np.sum(weighted**2))
         fourth = weighted**4
         weighted_fourth += float(np.sum(fourth))
-        section_fourth += np.bincount(
-            section_at(course, weighted_positions), weights=fourth, minlength=section_fourth.size
-        )
+        where = section_at(course, weighted_positions)
+        section_fourth += np.bincount(where, weights=fourth, minlength=section_fourth.size)
+        section_square += np.bincount(where, weights=weighted**2, minlength=section_fourth.size)
+        section_count += np.bincount(where, minlength=section_fourth.size)
         peak = max(peak, float(np.abs(weighted).max(initial=0.0)))
         weighted_count += weighted.size
         window = mtvv_chunk(weighted, window)
@@ -374,9 +380,13 @@ def ride_statistics(
     seat_vdv = (weighted_fourth * dt) ** 0.25
     total = steps * dt
     names = [s.name for s in course.sections]
-    dose = {}
-    for name, value in zip(names, section_fourth / max(weighted_fourth, 1e-300), strict=True):
-        dose[name] = dose.get(name, 0.0) + float(value)
+    dose, square, count = {}, {}, {}
+    shares = section_fourth / max(weighted_fourth, 1e-300)
+    for name, share, sq, n in zip(names, shares, section_square, section_count, strict=True):
+        dose[name] = dose.get(name, 0.0) + float(share)
+        square[name], count[name] = square.get(name, 0.0) + sq, count.get(name, 0) + n
+    # a_w of each section (a section the run never reached has none)
+    section_rms = {name: math.sqrt(square[name] / count[name]) for name in count if count[name]}
     return RideStatistics(
         duration=total,
         rms_acceleration=np.sqrt(squares / steps),
@@ -393,4 +403,5 @@ def ride_statistics(
         section_dose=dose,
         tire_contact=tire_contact,
         airborne_fraction=None if tire_contact == "linear" else off / steps,
+        section_weighted_rms=section_rms,
     )

@@ -189,6 +189,30 @@ def test_course_statistics_and_section_doses():
     assert stats.comfort_reaction  # Annex C always gives at least one band
 
 
+def test_section_weighted_rms():
+    single = ride_statistics("D", speed=10.0, duration=60.0)
+    assert single.section_weighted_rms["road"] == pytest.approx(single.seat_weighted_rms, rel=1e-12)
+    stats = ride_statistics(SHORT, duration=100.0)
+    rough, smooth = stats.section_weighted_rms["rough"], stats.section_weighted_rms["smooth"]
+    assert smooth < stats.seat_weighted_rms < rough
+    # the whole run's mean square is the time-weighted mean of the sections'
+    lap = SHORT.lap_time
+    smooth_time = 60.0 / 12.0 * (100.0 // lap) + min(100.0 % lap, 5.0)
+    whole = (smooth_time * smooth**2 + (100.0 - smooth_time) * rough**2) / 100.0
+    assert whole == pytest.approx(stats.seat_weighted_rms**2, rel=2e-3)  # up to the 8-sample lag
+
+
+@pytest.mark.parametrize("tire_contact", ["linear", "unilateral"])
+def test_every_lap_repeats_the_first(tire_contact):
+    # a lap course repeats its road, and the car settles within a lap: two laps give
+    # twice one lap's fourth-power dose, so a few laps stand for the 4-hour race
+    steps = round(BAJA_ENDURANCE_LAP.lap_time / 1e-3)
+    one = ride_statistics(BAJA_ENDURANCE_LAP, duration=steps * 1e-3, tire_contact=tire_contact)
+    two = ride_statistics(BAJA_ENDURANCE_LAP, duration=2 * steps * 1e-3, tire_contact=tire_contact)
+    assert two.seat_vdv**4 == pytest.approx(2 * one.seat_vdv**4, rel=1e-3)
+    assert two.seat_weighted_rms == pytest.approx(one.seat_weighted_rms, rel=1e-3)
+
+
 def test_memory_does_not_grow_with_duration():
     peaks = []
     for duration in (60.0, 600.0):
