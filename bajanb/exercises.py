@@ -140,4 +140,56 @@ def check(key: str, value) -> bool:
 
 # --- notebook 12 ---
 
+
+def _whoops_vdv_factor(tire_contact):
+    """4-hour VDV with the whoops at 10 km/h over that at 15 km/h (one lap each, carried to 4 h)."""
+    import dataclasses
+
+    from .comfort import exposure_vdv
+    from .course import BAJA_ENDURANCE_LAP, Course
+    from .endurance import ride_statistics
+
+    slower = Course(
+        tuple(
+            dataclasses.replace(s, speed=10 / 3.6) if s.name == "whoops" else s
+            for s in BAJA_ENDURANCE_LAP.sections
+        )
+    )
+    race_vdv = []
+    for course in (slower, BAJA_ENDURANCE_LAP):
+        one_lap = round(course.lap_time / 1e-3) * 1e-3
+        stats = ride_statistics(course, duration=one_lap, tire_contact=tire_contact)
+        race_vdv.append(exposure_vdv(stats.seat_vdv, stats.duration, 4 * 3600.0))
+    return race_vdv[0] / race_vdv[1]
+
+
+@answer(
+    "12.1",
+    rtol=0.01,
+    hint="run one lap of each course with ride_statistics, carry each VDV to 4 h with "
+    "bajanb.comfort.exposure_vdv, and divide slow by base",
+)
+def _whoops_slower_linear():
+    return _whoops_vdv_factor("linear")
+
+
+@answer(
+    "12.2",
+    rtol=0.03,
+    hint="as in exercise 1, with tire_contact='unilateral' in both runs",
+)
+def _whoops_slower_unilateral():
+    return _whoops_vdv_factor("unilateral")
+
+
+@answer("12.3", hint="the name of the section, as a str, from RideStatistics.section_dose")
+def _own_lap_worst_section():
+    from .course import Course, Section
+    from .endurance import ride_statistics
+
+    mine = Course((Section("trail", "D", 500.0, 40 / 3.6), Section("rocks", "F", 100.0, 15 / 3.6)))
+    stats = ride_statistics(mine, duration=mine.lap_time, seed=1)
+    return max(stats.section_dose, key=stats.section_dose.get)
+
+
 # --- notebook 13 ---
