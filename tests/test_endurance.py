@@ -358,3 +358,9 @@ def test_bad_contact_input(call, error, match):
 def test_bad_input(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_exercise_12_3_reference_names_a_section():
+    from bajanb.exercises import is_right
+
+    assert is_right("12.3", "rocks") and not is_right("12.3", "trail")
