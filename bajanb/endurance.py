@@ -47,7 +47,7 @@ from .fullcar import (
 )
 from .integration import newmark_chunk, newmark_stream, newmark_stream_state
 from .progress import ProgressBar
-from .wheelhop import BumpStops, newmark_contact
+from .wheelhop import BumpStops, ConvergenceError, newmark_contact
 
 STATIONARY_LAP_MAX = 20_000.0
 """Longest lap (m) synthesised for a single road class; longer runs repeat it."""
@@ -200,23 +200,29 @@ def _unilateral_chunks(params, road, steps, chunk_steps, dt, bump_stops, contact
         start = max(first - 1, 0)
         t = np.arange(start, min(first + chunk_steps, steps)) * dt
         z, z_rate, x = course_wheel_inputs(road, t, params.wheelbase)
-        u, v, a, force = newmark_contact(
-            M,
-            structure_C,
-            structure_K,
-            dt,
-            wheels,
-            stiffness,
-            damping,
-            static_load,
-            z,
-            z_rate,
-            u0=u0,
-            v0=v0,
-            stop_rows=stop_rows,
-            stops=bump_stops,
-            **contact_options,
-        )
+        try:
+            u, v, a, force = newmark_contact(
+                M,
+                structure_C,
+                structure_K,
+                dt,
+                wheels,
+                stiffness,
+                damping,
+                static_load,
+                z,
+                z_rate,
+                u0=u0,
+                v0=v0,
+                stop_rows=stop_rows,
+                stops=bump_stops,
+                **contact_options,
+            )
+        except ConvergenceError as error:  # its step and time count from the chunk's start
+            raise ConvergenceError(
+                f"in the chunk that starts at step {start} (t = {start * dt:.6g} s of the "
+                f"run, x = {x[0]:.1f} m along the course): {error}"
+            ) from error
         u0, v0 = u[-1].copy(), v[-1].copy()
         new = slice(first - start, None)  # the steps this chunk adds
         yield u[new], a[new], force[new] <= 0, x[new]
@@ -280,7 +286,8 @@ def ride_statistics(
     ValueError, TypeError
         Naming the offending argument.
     bajanb.wheelhop.ConvergenceError
-        When Newton-Raphson fails (unilateral tires), naming the step of the chunk.
+        When Newton-Raphson fails (unilateral tires), naming the chunk's start in the
+        run (step, time and distance) and the step within it.
 
     Notes
     -----

@@ -290,7 +290,10 @@ def test_contact_options_reach_the_solver():
     textbook = ride_statistics(ROUGH, duration=2.0, tire_contact="unilateral", method="textbook")
     fast = ride_statistics(ROUGH, duration=2.0, tire_contact="unilateral")
     assert textbook.seat_weighted_rms == pytest.approx(fast.seat_weighted_rms, rel=1e-9)
-    with pytest.raises(ConvergenceError, match="step"):  # one Newton try cannot change set
+    with pytest.raises(
+        ConvergenceError, match=r"chunk that starts at step \d+ \(t = .* s of the run"
+    ):
+        # one Newton try cannot change the contact set
         ride_statistics(ROUGH, duration=10.0, tire_contact="unilateral", max_iterations=1)
 
 
