@@ -1,5 +1,11 @@
 """Long runs at bounded memory: the 4-hour endurance race, streamed chunk by chunk.
 
+This module is the orchestration: course road, wheel inputs, the car's response and
+the ISO 2631-1 statistics, chunk by chunk. The streaming parts live where their physics
+does: Newmark's exact recurrence in :func:`bajanb.integration.newmark_chunk`, the
+weighting filter in :func:`bajanb.comfort.weight_chunk`, the running-r.m.s. maximum in
+:func:`bajanb.comfort.mtvv_chunk`, and the progress bar in :mod:`bajanb.progress`.
+
 Each chunk carries over the Newmark state (the modal state of the exact recurrence),
 the ISO 2631 weighting filter's state and the running-r.m.s. window, so cutting the run
 into chunks does not change the answer: every step's numbers are bit for bit the same,
@@ -9,18 +15,20 @@ Only sums, maxima and the last second of the weighted signal are kept.
 
 from __future__ import annotations
 
+import inspect
 import math
-import sys
-import time
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
-import scipy.signal
 
 from .comfort import (
     comfort_reaction,
     equivalent_rms,
     health_guidance,
+    mtvv_chunk,
+    mtvv_state,
+    mtvv_value,
     weight_chunk,
     weighting_filter,
     weighting_state,
@@ -31,10 +39,16 @@ from .fullcar import (
     FullCarParameters,
     matrices,
     road_forces,
+    static_wheel_loads,
+    structure_matrices,
     suspension_rows,
+    tire_damping,
     tire_forces,
+    tire_stiffness,
 )
-from .integration import modal_recurrence
+from .integration import newmark_chunk, newmark_stream, newmark_stream_state
+from .progress import ProgressBar
+from .wheelhop import BumpStops, ConvergenceError, newmark_contact
 
 STATIONARY_LAP_MAX = 20_000.0
 """Longest lap (m) synthesised for a single road class; longer runs repeat it."""
@@ -55,7 +69,9 @@ class RideStatistics:
     max_suspension_travel : ndarray, shape (4,)
         Largest |suspension deflection| per corner FR, FL, RL, RR, m.
     contact_loss_fraction : ndarray, shape (4,)
-        Share of time each linear tire would have to pull (total force below zero).
+        Per wheel FR, FL, RL, RR: with linear tires, the share of time each tire would
+        have to pull (total force below zero); with unilateral tires, the share of time
+        the wheel is off the ground (the same as `airborne_fraction`).
     comfort_reaction : tuple of str
         ISO 2631-1 Annex C for `seat_weighted_rms`.
     equivalent_8h_rms : float
@@ -64,6 +80,13 @@ class RideStatistics:
         Annex B caution zone by r.m.s. (for the duration) and by VDV.
     section_dose : dict of str to float
         Share of the seat's fourth-power dose (VDV^4) collected in each course section.
+    tire_contact : {"linear", "unilateral"}
+        The tire model of the run.
+    airborne_fraction : ndarray, shape (4,) or None
+        Unilateral tires only: share of time each wheel FR, FL, RL, RR is off the ground
+        (tire force zero); None for linear tires, which never leave the ground.
+    section_weighted_rms : dict of str to float
+        The seat's a_w (Wk, m/s^2) over the time spent in each course section.
     """
 
     duration: float
@@ -79,139 +102,9 @@ class RideStatistics:
     health_guidance_rms: str
     health_guidance_vdv: str
     section_dose: dict
-
-
-class _Progress:
-    """A progress bar: an ipywidgets bar in a notebook, a text line on a terminal."""
-
-    def __init__(self, total, enabled):
-        self.total, self.enabled, self.start = total, enabled, time.perf_counter()
-        self.widget = None
-        if not enabled:
-            return
-        try:
-            from IPython import get_ipython
-
-            if get_ipython() is not None and "IPKernelApp" in get_ipython().config:
-                import ipywidgets
-                from IPython.display import display
-
-                self.widget = ipywidgets.FloatProgress(min=0, max=total, description="ride")
-                self.label = ipywidgets.Label()
-                display(ipywidgets.HBox([self.widget, self.label]))
-        except ImportError:
-            self.widget = None
-
-    def update(self, done):
-        if not self.enabled:
-            return
-        elapsed = time.perf_counter() - self.start
-        remaining = elapsed * (self.total - done) / max(done, 1e-12)
-        text = (
-            f"{done:,.0f} / {self.total:,.0f} s simulated, elapsed {elapsed:.1f} s, "
-            f"about {remaining:.1f} s left"
-        )
-        if self.widget is not None:
-            self.widget.value = done
-            self.label.value = text
-        else:
-            bar = "#" * int(30 * done / self.total)
-            sys.stderr.write(f"\r[{bar:<30}] {text}")
-            if done >= self.total:
-                sys.stderr.write("\n")
-            sys.stderr.flush()
-
-
-class _RunningWindow:
-    """Maximum running mean square over N samples, independent of how the input is chunked.
-
-    Window sums are built from prefix sums restarted at every multiple of N in the
-    whole signal, so each window's value comes from the same additions whatever the
-    chunk boundaries.
-    """
-
-    def __init__(self, samples):
-        self.n = samples
-        self.block = np.empty(0)  # the current, incomplete aligned block
-        self.previous = None  # prefix sums of the last complete block
-        self.maximum = 0.0
-
-    def _windows(self, previous, current):
-        # windows starting in `previous` block at i = 1..n-1 end inside `current`
-        total = previous[-1]
-        i = np.arange(1, min(self.n, current.size + 1))
-        sums = (total - previous[i - 1]) + current[i - 1]
-        return sums.max() if sums.size else 0.0
-
-    def add(self, squares):
-        data = np.concatenate([self.block, squares])
-        full = data.size // self.n
-        for b in range(full):
-            prefix = np.cumsum(data[b * self.n : (b + 1) * self.n])
-            self.maximum = max(self.maximum, prefix[-1])  # the window that is the block
-            if self.previous is not None:
-                self.maximum = max(self.maximum, self._windows(self.previous, prefix))
-            self.previous = prefix
-        self.block = data[full * self.n :]
-
-    def finish(self):
-        if self.previous is not None and self.block.size:
-            self.maximum = max(self.maximum, self._windows(self.previous, np.cumsum(self.block)))
-        return math.sqrt(self.maximum / self.n)
-
-
-class _ModalStream:
-    """Newmark's exact recurrence, as in the fast path of :func:`bajanb.integration.newmark`,
-    run chunk by chunk with its modal state carried over.
-
-    Everything between the modal filters and the outputs is written as elementwise sums (no
-    matrix products), so each step's numbers come out bit for bit the same however the run
-    is cut into chunks. The car starts at rest at t = 0; loads act on the `loaded` DoF only.
-    """
-
-    def __init__(self, M, C, K, dt, loaded):
-        modes = modal_recurrence(M, C, K, dt)
-        if modes is None:
-            raise ValueError(
-                "the Newmark step matrix is nearly defective; use bajanb.integration.newmark"
-            )
-        self.lam, self.back = modes.eigenvalues, modes.back
-        self.now, self.next = modes.now[:, loaded], modes.next[:, loaded]
-        self.loaded = loaded
-        self.n = M.shape[0]
-        self.M_inv, self.C, self.K = np.linalg.inv(M), C, K
-        self.y = np.zeros(self.lam.size, dtype=complex)
-        self.last_load = None
-
-    def run(self, F):
-        """States (u, v, a) at the steps whose loads F (rows, shape (b, n)) are given."""
-        loads = F[:, self.loaded].T
-        if self.last_load is None:  # step 0: at rest
-            previous = np.concatenate([loads[:, :1], loads[:, :-1]], axis=1)
-        else:
-            previous = np.concatenate([self.last_load[:, None], loads[:, :-1]], axis=1)
-        y = np.empty((self.lam.size, loads.shape[1]), dtype=complex)
-        for i, root in enumerate(self.lam):
-            drive = np.zeros(loads.shape[1], dtype=complex)
-            for c in range(loads.shape[0]):
-                drive += self.now[i, c] * previous[c] + self.next[i, c] * loads[c]
-            if self.last_load is None:
-                drive[0] = 0.0  # y[0] = 0: the state at t = 0
-            y[i], _ = scipy.signal.lfilter([1.0], [1.0, -root], drive, zi=[root * self.y[i]])
-        self.y, self.last_load = y[:, -1], loads[:, -1]
-        state = np.zeros((2 * self.n, loads.shape[1]))
-        for k in range(2 * self.n):
-            for i in range(self.lam.size):
-                state[k] += (self.back[k, i] * y[i]).real
-        u, v = state[: self.n], state[self.n :]
-        a = np.zeros_like(u)
-        for k in range(self.n):
-            force = F[:, k].copy()
-            for m in range(self.n):
-                force -= self.C[k, m] * v[m] + self.K[k, m] * u[m]
-            for r in range(self.n):
-                a[r] += self.M_inv[r, k] * force
-        return u.T, v.T, a.T
+    tire_contact: str = "linear"
+    airborne_fraction: np.ndarray | None = None
+    section_weighted_rms: dict | None = None
 
 
 def _as_course(course_or_road_class, speed, duration):
@@ -227,6 +120,113 @@ def _as_course(course_or_road_class, speed, duration):
     return Course((Section("road", course_or_road_class, length, float(speed)),), transition=0.0)
 
 
+_SET_BY_RIDE_STATISTICS = (
+    "M",
+    "C",
+    "K",
+    "dt",
+    "tire_dof",
+    "tire_stiffness",
+    "tire_damping",
+    "static_load",
+    "z",
+    "z_rate",
+    "u0",
+    "v0",
+    "stop_rows",
+    "stops",
+)
+"""Arguments of :func:`bajanb.wheelhop.newmark_contact` that `ride_statistics` fills in itself."""
+
+
+def _check_contact_options(tire_contact, bump_stops, contact_options):
+    if tire_contact not in ("linear", "unilateral"):
+        raise ValueError(f"tire_contact must be 'linear' or 'unilateral', got {tire_contact!r}")
+    if bump_stops is not None and not isinstance(bump_stops, BumpStops):
+        raise TypeError(f"bump_stops must be a BumpStops or None, got {type(bump_stops).__name__}")
+    if tire_contact == "linear":
+        if bump_stops is not None:
+            raise ValueError(
+                "bump_stops need tire_contact='unilateral' (the linear model has none)"
+            )
+        if contact_options:
+            raise ValueError(
+                f"{', '.join(sorted(contact_options))}: contact solver options need "
+                "tire_contact='unilateral'"
+            )
+        return
+    accepted = inspect.signature(newmark_contact).parameters
+    takes_any = any(p.kind is inspect.Parameter.VAR_KEYWORD for p in accepted.values())
+    for name in contact_options:
+        if name in _SET_BY_RIDE_STATISTICS:
+            raise TypeError(f"{name} is set by ride_statistics; it cannot be a contact option")
+        if name not in accepted and not takes_any:
+            raise TypeError(f"{name} is not an argument of bajanb.wheelhop.newmark_contact")
+
+
+def _linear_chunks(params, road, steps, chunk_steps, dt):
+    """(u, a, off, x) chunk by chunk: the glued-tire car, by the streamed exact recurrence.
+
+    `off` marks the steps (rows) where each tire would have to pull.
+    """
+    M, C, K = matrices(params)
+    stream = newmark_stream(M, C, K, dt, loaded=np.arange(4, 8))
+    state = newmark_stream_state(stream)
+    for first in range(0, steps, chunk_steps):
+        t = np.arange(first, min(first + chunk_steps, steps)) * dt
+        z, z_rate, x = course_wheel_inputs(road, t, params.wheelbase)
+        u, v, a, state = newmark_chunk(road_forces(params, z, z_rate), stream, state)
+        yield u, a, tire_forces(params, u, v, z, z_rate) < 0, x
+
+
+def _unilateral_chunks(params, road, steps, chunk_steps, dt, bump_stops, contact_options):
+    """(u, a, off, x) chunk by chunk: tires that only push, by the Newton Newmark.
+
+    Each chunk restarts :func:`bajanb.wheelhop.newmark_contact` from the last step of
+    the one before (its u and v; its a is the equilibrium acceleration there, which the
+    solver recomputes), so that step is solved once and the chunks join without a gap.
+    `off` marks the steps where each wheel is off the ground.
+    """
+    M, _, _ = matrices(params)
+    stiffness, damping = tire_stiffness(params), tire_damping(params)
+    wheels = np.arange(4, 8)
+    structure_C, structure_K = structure_matrices(params)  # the car without its tires
+    static_load = static_wheel_loads(params)
+    stop_rows = suspension_rows(params)
+    u0 = v0 = None
+    for first in range(0, steps, chunk_steps):
+        # from the second chunk on, start at the previous chunk's last step
+        start = max(first - 1, 0)
+        t = np.arange(start, min(first + chunk_steps, steps)) * dt
+        z, z_rate, x = course_wheel_inputs(road, t, params.wheelbase)
+        try:
+            u, v, a, force = newmark_contact(
+                M,
+                structure_C,
+                structure_K,
+                dt,
+                wheels,
+                stiffness,
+                damping,
+                static_load,
+                z,
+                z_rate,
+                u0=u0,
+                v0=v0,
+                stop_rows=stop_rows,
+                stops=bump_stops,
+                **contact_options,
+            )
+        except ConvergenceError as error:  # its step and time count from the chunk's start
+            raise ConvergenceError(
+                f"in the chunk that starts at step {start} (t = {start * dt:.6g} s of the "
+                f"run, x = {x[0]:.1f} m along the course): {error}"
+            ) from error
+        u0, v0 = u[-1].copy(), v[-1].copy()
+        new = slice(first - start, None)  # the steps this chunk adds
+        yield u[new], a[new], force[new] <= 0, x[new]
+
+
 def ride_statistics(
     course_or_road_class,
     speed=None,
@@ -236,6 +236,9 @@ def ride_statistics(
     seed=0,
     chunk=60.0,
     progress=False,
+    tire_contact: Literal["linear", "unilateral"] = "linear",
+    bump_stops=None,
+    **contact_options,
 ):
     """Ride statistics of a long run, simulated in chunks at bounded memory.
 
@@ -253,13 +256,45 @@ def ride_statistics(
     seed : int, optional
         Road seed.
     chunk : float, optional
-        Chunk length in s, a whole number of steps.
+        Chunk length in s, a whole number of steps. Memory grows with it, not with
+        `duration`.
     progress : bool, optional
         Show a progress bar (ipywidgets in a notebook, text on a terminal).
+    tire_contact : {"linear", "unilateral"}, optional
+        "linear" is the paper's glued tire, run by the streamed exact recurrence
+        (:func:`bajanb.integration.newmark_chunk`); every step is bit for bit the same
+        whatever `chunk`. "unilateral" lets the wheels leave the ground (and engage
+        `bump_stops`): :func:`bajanb.wheelhop.newmark_contact`, its event-driven fast
+        path by default, chunk by chunk with the state carried over.
+    bump_stops : BumpStops or None, optional
+        Bump stops on the four suspensions (unilateral tires only).
+    **contact_options
+        Unilateral tires only: further keyword arguments of
+        :func:`bajanb.wheelhop.newmark_contact`, passed on unchanged to every chunk
+        (e.g. ``method``, ``tolerance``, ``max_iterations``, and whatever force laws
+        that solver accepts). The arguments ride_statistics fills in itself (matrices,
+        tires, road, initial state, stops) are refused.
 
     Returns
     -------
     RideStatistics
+        With `airborne_fraction` per wheel for unilateral tires.
+
+    Raises
+    ------
+    ValueError, TypeError
+        Naming the offending argument.
+    bajanb.wheelhop.ConvergenceError
+        When Newton-Raphson fails (unilateral tires), naming the chunk's start in the
+        run (step, time and distance) and the step within it.
+
+    Notes
+    -----
+    A hopping car is sensitive to rounding (see :mod:`bajanb.wheelhop`): with unilateral
+    tires, runs cut into different chunks part after a few seconds, so they agree in
+    their statistics, not step for step; the tests ask a_w, VDV and the airborne share
+    to agree within 1 % between chunk lengths. The linear model's steps do not depend
+    on the chunking at all.
 
     Examples
     --------
@@ -270,9 +305,19 @@ def ride_statistics(
     >>> expected = acceleration_rms("C", 10.0, curve="Wk")[0]
     >>> bool(abs(stats.seat_weighted_rms / expected - 1) < 0.05), stats.comfort_reaction
     (True, ('fairly uncomfortable',))
+
+    On class C no wheel leaves the ground, so unilateral tires give the linear answer:
+
+    >>> hop = ride_statistics("C", speed=10.0, duration=120.0, chunk=7.0,
+    ...                       tire_contact="unilateral")
+    >>> hop.airborne_fraction.tolist()
+    [0.0, 0.0, 0.0, 0.0]
+    >>> bool(abs(hop.seat_weighted_rms / stats.seat_weighted_rms - 1) < 1e-6)
+    True
     """
     if not isinstance(params, FullCarParameters):
         raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
+    _check_contact_options(tire_contact, bump_stops, contact_options)
     for name, value in (("duration", duration), ("dt", dt), ("chunk", chunk)):
         if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
             raise ValueError(f"{name} must be finite and > 0 s, got {value!r}")
@@ -286,30 +331,39 @@ def ride_statistics(
     fs = 1.0 / dt
     if 2.83 * course.top_speed >= fs / 2:
         raise ValueError(f"dt is too coarse: use dt < {1 / (2 * 2.83 * course.top_speed):.4g} s")
-    road = course_road(course, seed)
-    M, C, K = matrices(params)
-    rows = suspension_rows(params)
     design = weighting_filter(fs, "Wk")
     filter_state = weighting_state(design)
-    window = _RunningWindow(round(fs))
     lag = filter_state.history.size // 2  # the weighting's delay, in samples
+    window = mtvv_state(fs, 1.0)
+    if steps - lag < window.samples:
+        raise ValueError(
+            f"duration must cover the 1 s MTVV window after the weighting's {lag}-sample "
+            f"lag, got {duration} s"
+        )
+    road = course_road(course, seed)
+    rows = suspension_rows(params)
     squares = np.zeros(8)
     weighted_square = weighted_fourth = peak = 0.0
     weighted_count = 0
     travel = np.zeros(4)
-    pulling = np.zeros(4)
+    off = np.zeros(4)
     section_fourth = np.zeros(len(course.sections))
-    stream = _ModalStream(M, C, K, dt, np.arange(4, 8))
-    bar = _Progress(steps * dt, progress)
+    section_square = np.zeros(len(course.sections))
+    section_count = np.zeros(len(course.sections))
+    bar = ProgressBar(steps * dt, progress)
     previous_x = np.empty(0)
-    for first in range(0, steps, chunk_steps):
-        last = min(first + chunk_steps, steps)  # steps first .. last-1
-        t = np.arange(first, last) * dt
-        z, z_rate, x = course_wheel_inputs(road, t, params.wheelbase)
-        u, v, a = stream.run(road_forces(params, z, z_rate))
+    if tire_contact == "linear":
+        chunks = _linear_chunks(params, road, steps, chunk_steps, dt)
+    else:
+        chunks = _unilateral_chunks(
+            params, road, steps, chunk_steps, dt, bump_stops, contact_options
+        )
+    done = 0
+    for u, a, off_ground, x in chunks:
+        first, done = done, done + u.shape[0]
         squares += np.sum(a**2, axis=0)
         travel = np.maximum(travel, np.abs(u @ rows.T).max(axis=0))
-        pulling += np.sum(tire_forces(params, u, v, z, z_rate) < 0, axis=0)
+        off += np.sum(off_ground, axis=0)
         weighted, filter_state = weight_chunk(a[:, 0], design, filter_state)
         # the weighting lags by `lag` samples: drop its start-up, attribute doses by x
         positions = np.concatenate([previous_x, x])
@@ -320,32 +374,40 @@ def ride_statistics(
         weighted_square += float(np.sum(weighted**2))
         fourth = weighted**4
         weighted_fourth += float(np.sum(fourth))
-        section_fourth += np.bincount(
-            section_at(course, weighted_positions), weights=fourth, minlength=section_fourth.size
-        )
+        where = section_at(course, weighted_positions)
+        section_fourth += np.bincount(where, weights=fourth, minlength=section_fourth.size)
+        section_square += np.bincount(where, weights=weighted**2, minlength=section_fourth.size)
+        section_count += np.bincount(where, minlength=section_fourth.size)
         peak = max(peak, float(np.abs(weighted).max(initial=0.0)))
         weighted_count += weighted.size
-        window.add(weighted**2)
-        bar.update(last * dt)
+        window = mtvv_chunk(weighted, window)
+        bar.update(done * dt)
     seat_rms = math.sqrt(weighted_square / weighted_count)
     seat_vdv = (weighted_fourth * dt) ** 0.25
     total = steps * dt
     names = [s.name for s in course.sections]
-    dose = {}
-    for name, value in zip(names, section_fourth / max(weighted_fourth, 1e-300), strict=True):
-        dose[name] = dose.get(name, 0.0) + float(value)
+    dose, square, count = {}, {}, {}
+    shares = section_fourth / max(weighted_fourth, 1e-300)
+    for name, share, sq, n in zip(names, shares, section_square, section_count, strict=True):
+        dose[name] = dose.get(name, 0.0) + float(share)
+        square[name], count[name] = square.get(name, 0.0) + sq, count.get(name, 0) + n
+    # a_w of each section (a section the run never reached has none)
+    section_rms = {name: math.sqrt(square[name] / count[name]) for name in count if count[name]}
     return RideStatistics(
         duration=total,
         rms_acceleration=np.sqrt(squares / steps),
         seat_weighted_rms=seat_rms,
         seat_vdv=seat_vdv,
-        seat_mtvv=window.finish(),
+        seat_mtvv=mtvv_value(window),
         seat_crest_factor=peak / seat_rms,
         max_suspension_travel=travel,
-        contact_loss_fraction=pulling / steps,
+        contact_loss_fraction=off / steps,
         comfort_reaction=comfort_reaction(seat_rms),
         equivalent_8h_rms=equivalent_rms(seat_rms, total),
         health_guidance_rms=health_guidance(a_w=seat_rms, duration=total),
         health_guidance_vdv=health_guidance(vdv_value=seat_vdv),
         section_dose=dose,
+        tire_contact=tire_contact,
+        airborne_fraction=None if tire_contact == "linear" else off / steps,
+        section_weighted_rms=section_rms,
     )

@@ -5,7 +5,7 @@ import tracemalloc
 import numpy as np
 import pytest
 
-from bajanb import BAJA
+from bajanb import BAJA, BumpStops, ConvergenceError
 from bajanb.comfort import weight, weight_chunk, weighting_filter, weighting_state
 from bajanb.course import (
     BAJA_ENDURANCE_LAP,
@@ -18,6 +18,10 @@ from bajanb.course import (
 from bajanb.endurance import ride_statistics
 
 SHORT = Course((Section("smooth", "B", 60.0, 12.0), Section("rough", "F", 40.0, 6.0)))
+ROUGH = Course(
+    (Section("rock garden", "F", 80.0, 10 / 3.6), Section("whoops", "G", 60.0, 15 / 3.6))
+)
+"""The example lap's two hopping sections: the wheels are off the ground 15 to 25 % of the time."""
 
 
 def test_lap_geometry():
@@ -91,17 +95,89 @@ def test_chunking_does_not_change_the_answer():
 
 def test_streamed_newmark_equals_the_fast_path():
     from bajanb import matrices, newmark, road_forces, road_profile, wheel_inputs
-    from bajanb.endurance import _ModalStream
+    from bajanb.integration import newmark_chunk, newmark_stream, newmark_stream_state
 
     M, C, K = matrices()
     profile = road_profile("H", 10.0, 20.0, 1e-3, seed=0)
     F = road_forces(BAJA, *wheel_inputs(profile, BAJA.wheelbase))
     reference = newmark(M, C, K, F, 1e-3)
-    stream = _ModalStream(M, C, K, 1e-3, np.arange(4, 8))
-    chunks = [stream.run(F[a:b]) for a, b in ((0, 6000), (6000, 6001), (6001, 20000))]
+    stream = newmark_stream(M, C, K, 1e-3, loaded=np.arange(4, 8))
+    state, chunks = newmark_stream_state(stream), []
+    for a, b in ((0, 6000), (6000, 6001), (6001, 20000)):
+        *response, state = newmark_chunk(F[a:b], stream, state)
+        chunks.append(response)
     for i, expected in enumerate(reference):
         streamed = np.concatenate([chunk[i] for chunk in chunks])
         assert np.abs(streamed - expected).max() < 1e-12 * np.abs(expected).max()
+
+
+def test_streamed_newmark_is_bit_for_bit_whatever_the_chunks():
+    from bajanb import matrices, road_forces, road_profile, wheel_inputs
+    from bajanb.integration import newmark_chunk, newmark_stream, newmark_stream_state
+
+    M, C, K = matrices()
+    profile = road_profile("F", 8.0, 5.0, 1e-3, seed=3)
+    F = road_forces(BAJA, *wheel_inputs(profile, BAJA.wheelbase))
+    stream = newmark_stream(M, C, K, 1e-3, loaded=np.arange(4, 8))
+    whole = newmark_chunk(F, stream, newmark_stream_state(stream))[:3]
+    state, pieces = newmark_stream_state(stream), []
+    for rows in np.array_split(np.arange(F.shape[0]), 7):
+        *response, state = newmark_chunk(F[rows], stream, state)
+        pieces.append(response)
+    for i in range(3):
+        assert np.array_equal(np.concatenate([p[i] for p in pieces]), whole[i])
+
+
+def test_streamed_newmark_from_an_initial_state():
+    from bajanb import matrices, newmark
+    from bajanb.integration import newmark_chunk, newmark_stream, newmark_stream_state
+
+    M, C, K = matrices()
+    u0, v0 = np.linspace(-0.02, 0.03, 8), np.linspace(0.1, -0.2, 8)
+    F = np.zeros((3000, 8))
+    F[:, 4:] = np.random.default_rng(5).standard_normal((3000, 4)) * 100.0
+    reference = newmark(M, C, K, F, 1e-3, u0=u0, v0=v0)
+    stream = newmark_stream(M, C, K, 1e-3, loaded=[4, 5, 6, 7])
+    first = newmark_chunk(F[:1000], stream, newmark_stream_state(stream, u0, v0))
+    second = newmark_chunk(F[1000:], stream, first[3])
+    for i, expected in enumerate(reference):
+        streamed = np.concatenate([first[i], second[i]])
+        assert np.abs(streamed - expected).max() < 1e-12 * np.abs(expected).max()
+
+
+def test_streamed_newmark_bad_input():
+    from bajanb import matrices
+    from bajanb.integration import newmark_chunk, newmark_stream, newmark_stream_state
+
+    M, C, K = matrices()
+    stream = newmark_stream(M, C, K, 1e-3, loaded=[4, 5, 6, 7])
+    state = newmark_stream_state(stream)
+    with pytest.raises(ValueError, match="F must be zero"):
+        newmark_chunk(np.ones((10, 8)), stream, state)  # a load on the seat, not streamed
+    with pytest.raises(ValueError, match="F must have shape"):
+        newmark_chunk(np.zeros((10, 7)), stream, state)
+    with pytest.raises(ValueError, match="loaded"):
+        newmark_stream(M, C, K, 1e-3, loaded=[8])
+    with pytest.raises(ValueError, match="u0"):
+        newmark_stream_state(stream, u0=np.zeros(3))
+    with pytest.raises(TypeError, match="state"):
+        newmark_chunk(np.zeros((10, 8)), stream, None)
+
+
+def test_streamed_mtvv_is_bit_for_bit_whatever_the_chunks():
+    from bajanb.comfort import mtvv, mtvv_chunk, mtvv_state, mtvv_value
+
+    a_w = np.random.default_rng(4).standard_normal(12_345) * np.linspace(0.2, 3.0, 12_345)
+    values = []
+    for cuts in ([], [1], [999, 1000, 1001], list(range(777, 12_345, 777))):
+        state = mtvv_state(1000.0)
+        for piece in np.split(a_w, cuts):
+            state = mtvv_chunk(piece, state)
+        values.append(mtvv_value(state))
+    assert all(value == values[0] for value in values)
+    assert values[0] == pytest.approx(mtvv(a_w, 1000.0), rel=1e-12)
+    with pytest.raises(ValueError, match="fewer than one window"):
+        mtvv_value(mtvv_chunk(np.ones(999), mtvv_state(1000.0)))
 
 
 def test_course_statistics_and_section_doses():
@@ -111,6 +187,30 @@ def test_course_statistics_and_section_doses():
     assert worst in ("whoops", "rock garden")  # the roughest sections dominate the dose
     assert stats.seat_vdv > 0 and stats.seat_mtvv >= stats.seat_weighted_rms
     assert stats.comfort_reaction  # Annex C always gives at least one band
+
+
+def test_section_weighted_rms():
+    single = ride_statistics("D", speed=10.0, duration=60.0)
+    assert single.section_weighted_rms["road"] == pytest.approx(single.seat_weighted_rms, rel=1e-12)
+    stats = ride_statistics(SHORT, duration=100.0)
+    rough, smooth = stats.section_weighted_rms["rough"], stats.section_weighted_rms["smooth"]
+    assert smooth < stats.seat_weighted_rms < rough
+    # the whole run's mean square is the time-weighted mean of the sections'
+    lap = SHORT.lap_time
+    smooth_time = 60.0 / 12.0 * (100.0 // lap) + min(100.0 % lap, 5.0)
+    whole = (smooth_time * smooth**2 + (100.0 - smooth_time) * rough**2) / 100.0
+    assert whole == pytest.approx(stats.seat_weighted_rms**2, rel=2e-3)  # up to the 8-sample lag
+
+
+@pytest.mark.parametrize("tire_contact", ["linear", "unilateral"])
+def test_every_lap_repeats_the_first(tire_contact):
+    # a lap course repeats its road, and the car settles within a lap: two laps give
+    # twice one lap's fourth-power dose, so a few laps stand for the 4-hour race
+    steps = round(BAJA_ENDURANCE_LAP.lap_time / 1e-3)
+    one = ride_statistics(BAJA_ENDURANCE_LAP, duration=steps * 1e-3, tire_contact=tire_contact)
+    two = ride_statistics(BAJA_ENDURANCE_LAP, duration=2 * steps * 1e-3, tire_contact=tire_contact)
+    assert two.seat_vdv**4 == pytest.approx(2 * one.seat_vdv**4, rel=1e-3)
+    assert two.seat_weighted_rms == pytest.approx(one.seat_weighted_rms, rel=1e-3)
 
 
 def test_memory_does_not_grow_with_duration():
@@ -139,6 +239,111 @@ def test_streaming_weighting_equals_whole_signal_weighting():
     assert np.abs(streamed[lag:][settled] - whole[:-lag][settled]).max() < 1e-9
 
 
+def test_unilateral_chunk_lengths_agree_in_the_statistics():
+    runs = [
+        ride_statistics(ROUGH, duration=60.0, chunk=chunk, tire_contact="unilateral")
+        for chunk in (60.0, 7.0, 1.5)
+    ]
+    assert runs[0].airborne_fraction.min() > 0.1  # a race with real wheel hop
+    for run in runs[1:]:
+        for name in ("seat_weighted_rms", "seat_vdv", "seat_mtvv"):
+            assert getattr(run, name) == pytest.approx(getattr(runs[0], name), rel=0.01), name
+        assert np.allclose(run.airborne_fraction, runs[0].airborne_fraction, rtol=0.01)
+        assert np.array_equal(run.contact_loss_fraction, run.airborne_fraction)
+
+
+def test_unilateral_chunks_join_without_a_gap():
+    # over 4 s the trajectories of a hopping car have not parted yet: chunks of 0.5 s
+    # must then give the one-chunk run to rounding, every step counted once
+    whole = ride_statistics(ROUGH, duration=4.0, chunk=4.0, tire_contact="unilateral")
+    pieces = ride_statistics(ROUGH, duration=4.0, chunk=0.5, tire_contact="unilateral")
+    assert whole.airborne_fraction.min() > 0.01
+    assert np.array_equal(pieces.airborne_fraction, whole.airborne_fraction)
+    for name in ("seat_weighted_rms", "seat_vdv", "seat_mtvv", "seat_crest_factor"):
+        assert getattr(pieces, name) == pytest.approx(getattr(whole, name), rel=1e-9), name
+    assert np.allclose(pieces.rms_acceleration, whole.rms_acceleration, rtol=1e-9)
+
+
+def test_unilateral_tires_lower_the_rough_sections_dose():
+    # notebook 10: where linear tires pull, the glued model overstates the seat a_w
+    glued = ride_statistics(ROUGH, duration=60.0)
+    hopping = ride_statistics(ROUGH, duration=60.0, tire_contact="unilateral")
+    assert glued.airborne_fraction is None and hopping.tire_contact == "unilateral"
+    assert np.all(glued.contact_loss_fraction > 0.05)
+    assert hopping.seat_weighted_rms < glued.seat_weighted_rms
+    # a wheel in the air carries no tire force, so it is off the ground longer than a
+    # linear tire pulls (it falls back later than the linear force turns positive)
+    assert np.all(hopping.airborne_fraction > glued.contact_loss_fraction)
+
+
+def test_bump_stops_limit_the_travel():
+    free = ride_statistics(ROUGH, duration=30.0, tire_contact="unilateral")
+    stops = BumpStops(compression=0.03, extension=0.03, stiffness=2.0e5)
+    stopped = ride_statistics(ROUGH, duration=30.0, tire_contact="unilateral", bump_stops=stops)
+    assert free.max_suspension_travel.min() > 0.04
+    assert np.all(stopped.max_suspension_travel < free.max_suspension_travel)
+    # a 200 kN/m stop lets the link pass its limit only by centimetres
+    assert stopped.max_suspension_travel.max() < 0.03 + 0.02
+
+
+def test_contact_options_reach_the_solver():
+    textbook = ride_statistics(ROUGH, duration=2.0, tire_contact="unilateral", method="textbook")
+    fast = ride_statistics(ROUGH, duration=2.0, tire_contact="unilateral")
+    assert textbook.seat_weighted_rms == pytest.approx(fast.seat_weighted_rms, rel=1e-9)
+    with pytest.raises(
+        ConvergenceError, match=r"chunk that starts at step \d+ \(t = .* s of the run"
+    ):
+        # one Newton try cannot change the contact set
+        ride_statistics(ROUGH, duration=10.0, tire_contact="unilateral", max_iterations=1)
+
+
+def test_unilateral_memory_does_not_grow_with_duration():
+    peaks = []
+    for duration in (60.0, 300.0):
+        tracemalloc.start()
+        ride_statistics(SHORT, duration=duration, chunk=30.0, tire_contact="unilateral")
+        peaks.append(tracemalloc.get_traced_memory()[1])
+        tracemalloc.stop()
+    assert peaks[1] < 1.3 * peaks[0]
+
+
+@pytest.mark.parametrize(
+    "call, error, match",
+    [
+        (
+            lambda: ride_statistics("C", 10.0, 10.0, tire_contact="glued"),
+            ValueError,
+            "tire_contact",
+        ),
+        (
+            lambda: ride_statistics("C", 10.0, 10.0, bump_stops=BumpStops()),
+            ValueError,
+            "bump_stops",
+        ),
+        (lambda: ride_statistics("C", 10.0, 10.0, method="fast"), ValueError, "method"),
+        (
+            lambda: ride_statistics("C", 10.0, 10.0, tire_contact="unilateral", bump_stops=0.1),
+            TypeError,
+            "bump_stops",
+        ),
+        (
+            lambda: ride_statistics("C", 10.0, 10.0, tire_contact="unilateral", u0=np.zeros(8)),
+            TypeError,
+            "u0",
+        ),
+        (
+            lambda: ride_statistics("C", 10.0, 10.0, tire_contact="unilateral", damper=1.0),
+            TypeError,
+            "damper",
+        ),
+        (lambda: ride_statistics("C", 10.0, 0.5), ValueError, "duration"),
+    ],
+)
+def test_bad_contact_input(call, error, match):
+    with pytest.raises(error, match=match):
+        call()
+
+
 @pytest.mark.parametrize(
     "call, match",
     [
@@ -156,3 +361,9 @@ def test_streaming_weighting_equals_whole_signal_weighting():
 def test_bad_input(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_exercise_12_3_reference_names_a_section():
+    from bajanb.exercises import is_right
+
+    assert is_right("12.3", "rocks") and not is_right("12.3", "trail")
