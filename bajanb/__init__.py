@@ -2,6 +2,7 @@
 subjected to excitation by irregular road profile".
 
 Modules, one physical concept each: :mod:`bajanb.road` (ISO 8608 road, Eqs. 1-6),
+:mod:`bajanb.quartercar` (one corner, closed forms),
 :mod:`bajanb.fullcar` (8-DoF model, Table 2), :mod:`bajanb.modal` (Tables 4, 5),
 :mod:`bajanb.integration` (Newmark), :mod:`bajanb.simulation` (all of it in one call),
 :mod:`bajanb.comfort` (ISO 2631-1), :mod:`bajanb.spectral` (frequency-domain response),
@@ -26,6 +27,7 @@ from . import (  # noqa: F401  (bajanb.<module> is always that module)
     modal,
     paper,
     plots,
+    quartercar,
     road,
     simulation,
     spectral,
@@ -58,6 +60,7 @@ from .fullcar import (
 )
 from .integration import newmark, newmark_recurrence, newmark_textbook
 from .modal import Modes, free_vibration, modal_analysis
+from .quartercar import BAJA_FRONT, BAJA_REAR, QuarterCarParameters
 from .road import (
     CLASS_BOUNDS,
     CLASSES,
@@ -84,6 +87,9 @@ __version__ = "0.1.0"
 
 __all__ = [
     "BAJA",
+    "BAJA_FRONT",
+    "BAJA_REAR",
+    "QuarterCarParameters",
     "BumpStops",
     "ConvergenceError",
     "BAJA_ENDURANCE_LAP",

@@ -1,0 +1,443 @@
+"""The quarter car: one corner's sprung and unsprung mass on an ISO 8608 road.
+
+Two DoF, both measured up from static equilibrium (Gillespie, ch. 5; Wong, ch. 7)::
+
+    z_s  body (sprung mass m_s) vertical displacement    m  (up +)
+    z_u  wheel (unsprung mass m_u) vertical displacement m  (up +)
+    z_r  road height under the tire (the input)          m  (up +)
+
+Suspension spring k_s and damper c_s between body and wheel, tire spring k_t
+between wheel and road, no tire damping (so that the closed forms below exist).
+Newton's second law on each mass, forces up positive::
+
+    m_s z_s'' = -k_s (z_s - z_u) - c_s (z_s' - z_u')
+    m_u z_u'' =  k_s (z_s - z_u) + c_s (z_s' - z_u') - k_t (z_u - z_r)
+
+On a road of ISO 8608 class with waviness w = 2 the road height has the temporal
+PSD Gd(n0) n0^2 v / f^2 (the paper's Eq. 1 in time), so the road *velocity* z_r'
+is white: one-sided PSD S = (2 pi n0)^2 Gd(n0) v in (m/s)^2/Hz at every frequency.
+For that input, with M = m_s + m_u, the stationary variances are
+(Gobbi and Mastinu, J. Sound Vib. 245 (2001) 457; Lyapunov equation of the
+state-space model, see :func:`state_space`)::
+
+    var(z_s'')       = S / 4 * (k_t c_s / m_s^2 + k_s^2 M / (m_s^2 c_s))
+    var(z_s - z_u)   = S / 4 * M / c_s
+    var(F_t)         = S / 4 * (k_t M^2 c_s / m_s^2
+                                + (k_s^2 M^2 / m_s + m_u (k_t - k_s M / m_s)^2) / c_s)
+
+with F_t = k_t (z_r - z_u) the dynamic tire load. Body acceleration and tire load
+are a / c_s + b c_s in c_s, so each has one optimum damping sqrt(a / b)
+(:func:`optimum_damping`); suspension travel only falls with more damping.
+
+This module needs only numpy and scipy and imports nothing from the rest of
+``bajanb``, so it can be copied alone. It therefore repeats two small tables: the
+ISO 8608 class values Gd(n0) (the same as :data:`bajanb.road.CLASSES`) and the
+Table 2 numbers it takes ``BAJA_FRONT`` and ``BAJA_REAR`` from (the same as
+:data:`bajanb.fullcar.BAJA`); tests check both against the originals.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+REFERENCE_SPATIAL_FREQUENCY = 0.1
+"""n0 of ISO 8608, in cycles/m."""
+
+GRAVITY = 9.80665
+"""Standard gravity in m/s^2."""
+
+ISO_8608_CLASSES = {
+    "A": 16e-6,
+    "B": 64e-6,
+    "C": 256e-6,
+    "D": 1024e-6,
+    "E": 4096e-6,
+    "F": 16384e-6,
+    "G": 65536e-6,
+    "H": 262144e-6,
+}
+"""Degree of roughness Gd(n0) in m^3 per class (geometric mean, ISO 8608 Table 1)."""
+
+
+@dataclass(frozen=True)
+class QuarterCarParameters:
+    """One corner of a car: body share, wheel, suspension and tire (no tire damping).
+
+    Attributes
+    ----------
+    sprung_mass : float
+        m_s, the body's static share at this corner (seat and driver included), kg.
+    unsprung_mass : float
+        m_u, wheel, hub and the moving part of the suspension, kg.
+    suspension_stiffness : float
+        k_s, N/m.
+    suspension_damping : float
+        c_s, N s/m; must be > 0 (with none the variances on a white-velocity
+        road are infinite).
+    tire_stiffness : float
+        k_t, N/m.
+    """
+
+    sprung_mass: float
+    unsprung_mass: float
+    suspension_stiffness: float
+    suspension_damping: float
+    tire_stiffness: float
+
+    def __post_init__(self):
+        for field in fields(self):
+            value = getattr(self, field.name)
+            if isinstance(value, bool) or not isinstance(value, (int, float, np.number)):
+                raise TypeError(f"{field.name} must be a real number, got {type(value).__name__}")
+            if not math.isfinite(value) or value <= 0:
+                raise ValueError(f"{field.name} must be finite and > 0, got {value!r}")
+
+    @property
+    def body_frequency(self):
+        """Body bounce frequency sqrt(k_s k_t / (k_s + k_t) / m_s) / (2 pi), in Hz.
+
+        The ride rate k_s k_t / (k_s + k_t) is the suspension and the tire in series;
+        a good approximation of the lower natural frequency when m_u << m_s.
+        """
+        ride_rate = (
+            self.suspension_stiffness
+            * self.tire_stiffness
+            / (self.suspension_stiffness + self.tire_stiffness)
+        )
+        return math.sqrt(ride_rate / self.sprung_mass) / (2 * math.pi)
+
+    @property
+    def wheel_hop_frequency(self):
+        """Wheel-hop frequency sqrt((k_s + k_t) / m_u) / (2 pi), body held still, in Hz."""
+        stiffness = self.suspension_stiffness + self.tire_stiffness
+        return math.sqrt(stiffness / self.unsprung_mass) / (2 * math.pi)
+
+    @property
+    def damping_ratio(self):
+        """Body damping ratio c_s / (2 sqrt(k_s m_s)), dimensionless (wheel held still)."""
+        return self.suspension_damping / (
+            2 * math.sqrt(self.suspension_stiffness * self.sprung_mass)
+        )
+
+
+# Table 2 of the paper (the numbers of bajanb.fullcar.BAJA, repeated so that this
+# module stands alone): seat m1 at l_s, body m2 at the centre of mass, axles at
+# l_f ahead of and l_r behind it.
+_SEAT_MASS, _BODY_MASS = 82.4, 191.7  # m1, m2 in kg
+_SEAT_X = -0.0159  # l_s in m (negative: behind the centre of mass)
+_FRONT_AXLE, _REAR_AXLE = 0.8367, 0.5666  # l_f, l_r in m
+_WHEELBASE = _FRONT_AXLE + _REAR_AXLE
+
+
+def _corner_sprung_mass(front):
+    """Lever rule: the share of m1 + m2 one corner of an axle carries at rest, in kg.
+
+    Moments about the other axle give the axle's load; the two corners of an
+    axle share it equally on average (this is what the full car's static loads
+    give per axle, whatever the seat's small lateral offset does to each side).
+    """
+    if front:
+        arm_body, arm_seat = _REAR_AXLE, _REAR_AXLE + _SEAT_X
+    else:
+        arm_body, arm_seat = _FRONT_AXLE, _FRONT_AXLE - _SEAT_X
+    return (_BODY_MASS * arm_body + _SEAT_MASS * arm_seat) / _WHEELBASE / 2
+
+
+BAJA_FRONT = QuarterCarParameters(
+    sprung_mass=_corner_sprung_mass(front=True),
+    unsprung_mass=9.72,  # m3
+    suspension_stiffness=14420.0,  # k2
+    suspension_damping=1520.73,  # c2
+    tire_stiffness=39372.0,  # k6
+)
+"""A front corner of Table 2's Baja car; sprung mass by the lever rule (about 54.9 kg).
+
+It equals the front static tire load of :func:`bajanb.fullcar.static_wheel_loads`
+(mean of FR and FL) divided by g, minus the wheel mass m3. Table 2's tire damping
+c6 = 150 N s/m is left out (the quarter car has none).
+"""
+
+BAJA_REAR = QuarterCarParameters(
+    sprung_mass=_corner_sprung_mass(front=False),
+    unsprung_mass=9.16,  # m5
+    suspension_stiffness=23560.0,  # k4
+    suspension_damping=1520.73,  # c4
+    tire_stiffness=47820.0,  # k8
+)
+"""A rear corner of Table 2's Baja car; sprung mass by the lever rule (about 82.2 kg).
+
+It equals the rear static tire load of :func:`bajanb.fullcar.static_wheel_loads`
+(mean of RL and RR) divided by g, minus the wheel mass m5.
+"""
+
+
+def _check_params(params):
+    if not isinstance(params, QuarterCarParameters):
+        raise TypeError(f"params must be a QuarterCarParameters, got {type(params).__name__}")
+
+
+def roughness_coefficient(road_class):
+    """Gd(n0) in m^3 of an ISO 8608 class letter "A".."H", or of Gd(n0) given in m^3.
+
+    Examples
+    --------
+    >>> roughness_coefficient("c"), roughness_coefficient(1e-3)
+    (0.000256, 0.001)
+    """
+    if isinstance(road_class, str):
+        key = road_class.strip().upper()
+        if key not in ISO_8608_CLASSES:
+            raise ValueError(
+                f"road_class must be one of {', '.join(ISO_8608_CLASSES)} (or Gd(n0) in m^3), "
+                f"got {road_class!r}"
+            )
+        return ISO_8608_CLASSES[key]
+    if isinstance(road_class, bool) or not isinstance(road_class, (int, float, np.floating)):
+        raise TypeError(
+            f"road_class must be a class letter or Gd(n0) in m^3, got {type(road_class).__name__}"
+        )
+    value = float(road_class)
+    if not math.isfinite(value) or value <= 0:
+        raise ValueError(f"road_class as Gd(n0) must be finite and > 0 m^3, got {road_class!r}")
+    return value
+
+
+def road_velocity_psd(road_class, speed):
+    """One-sided PSD of the road velocity z_r' of a w = 2 road, constant in f, (m/s)^2/Hz.
+
+    S = (2 pi n0)^2 Gd(n0) v: the height PSD Gd(n0) n0^2 v / f^2 (ISO 8608, w = 2)
+    times (2 pi f)^2.
+
+    Parameters
+    ----------
+    road_class : str or float
+        ISO 8608 class "A".."H", or Gd(n0) in m^3.
+    speed : float
+        Vehicle speed v in m/s, > 0.
+
+    Returns
+    -------
+    float
+        S in m^2 s^-2 Hz^-1 (= m^2/s).
+
+    Examples
+    --------
+    >>> round(road_velocity_psd("A", 10.0), 12) == round((2 * np.pi * 0.1) ** 2 * 16e-6 * 10, 12)
+    True
+    """
+    gd0 = roughness_coefficient(road_class)
+    if isinstance(speed, bool) or not isinstance(speed, (int, float, np.number)):
+        raise TypeError(f"speed must be a real number in m/s, got {type(speed).__name__}")
+    if not math.isfinite(speed) or speed <= 0:
+        raise ValueError(f"speed must be finite and > 0 m/s, got {speed!r}")
+    return (2 * math.pi * REFERENCE_SPATIAL_FREQUENCY) ** 2 * gd0 * float(speed)
+
+
+def transmissibility(f, params=BAJA_FRONT):
+    """Complex displacement transmissibility of body and wheel from the road height.
+
+    From the equations of motion in the module docstring with z = Z e^{i w t}::
+
+        [k_s - w^2 m_s + i w c_s,   -(k_s + i w c_s)            ] [Z_s]   [0      ]
+        [-(k_s + i w c_s),   k_s + k_t - w^2 m_u + i w c_s      ] [Z_u] = [k_t Z_r]
+
+    Parameters
+    ----------
+    f : array_like, shape (F,)
+        Frequency in Hz, >= 0.
+    params : QuarterCarParameters, optional
+        The front corner of Table 2's car by default.
+
+    Returns
+    -------
+    ndarray of complex, shape (F, 2)
+        Column 0 body Z_s / Z_r, column 1 wheel Z_u / Z_r, in m/m. Multiply by
+        -(2 pi f)^2 for acceleration per road height, in (m/s^2)/m.
+
+    Examples
+    --------
+    At 0 Hz the car follows the road; far above wheel hop it is isolated:
+
+    >>> T = transmissibility([0.0, 1000.0])
+    >>> np.abs(T[0]).round(12).tolist(), bool(np.abs(T[1]).max() < 1e-3)
+    ([1.0, 1.0], True)
+    """
+    _check_params(params)
+    f = np.atleast_1d(np.asarray(f, dtype=float))
+    if f.ndim != 1 or not np.all(np.isfinite(f)) or np.any(f < 0):
+        raise ValueError("f must be a 1-D array of finite frequencies >= 0 Hz")
+    p = params
+    omega = 2 * np.pi * f
+    link = p.suspension_stiffness + 1j * omega * p.suspension_damping
+    body_row = link - omega**2 * p.sprung_mass
+    wheel_row = link + p.tire_stiffness - omega**2 * p.unsprung_mass
+    determinant = body_row * wheel_row - link**2
+    wheel = p.tire_stiffness * body_row / determinant
+    body = link * wheel / body_row
+    return np.stack([body, wheel], axis=1)
+
+
+def state_space(params=BAJA_FRONT):
+    """State-space model x' = A x + B z_r' driven by the road velocity.
+
+    States, all stationary on a random road: x = [z_s - z_u, z_s', z_u - z_r, z_u']
+    (suspension stretch in m, body velocity in m/s, tire stretch in m, wheel
+    velocity in m/s). Absolute heights are not states: on a w = 2 road the road
+    height itself wanders like a random walk, its differences do not.
+
+    Parameters
+    ----------
+    params : QuarterCarParameters, optional
+
+    Returns
+    -------
+    A : ndarray, shape (4, 4)
+        System matrix in s^-1 (and s^-2, N/(m kg), per state pair).
+    B : ndarray, shape (4, 1)
+        Input column (dimensionless: z_r' enters the tire stretch rate).
+    outputs : dict of str to ndarray, shape (1, 4)
+        Output rows: ``"body_acceleration"`` (m/s^2), ``"suspension_travel"`` (m),
+        ``"tire_load"`` (dynamic tire force k_t (z_r - z_u), in N).
+
+    Examples
+    --------
+    The eigenvalues are the damped modes (two pairs, all in the left half-plane):
+
+    >>> A, B, rows = state_space()
+    >>> bool(np.all(np.linalg.eigvals(A).real < 0))
+    True
+    """
+    _check_params(params)
+    p = params
+    ks, cs, kt = p.suspension_stiffness, p.suspension_damping, p.tire_stiffness
+    ms, mu = p.sprung_mass, p.unsprung_mass
+    A = np.array(
+        [
+            [0.0, 1.0, 0.0, -1.0],
+            [-ks / ms, -cs / ms, 0.0, cs / ms],
+            [0.0, 0.0, 0.0, 1.0],
+            [ks / mu, cs / mu, -kt / mu, -cs / mu],
+        ]
+    )
+    B = np.array([[0.0], [0.0], [-1.0], [0.0]])
+    outputs = {
+        "body_acceleration": A[1:2].copy(),
+        "suspension_travel": np.array([[1.0, 0.0, 0.0, 0.0]]),
+        "tire_load": np.array([[0.0, 0.0, -kt, 0.0]]),
+    }
+    return A, B, outputs
+
+
+@dataclass(frozen=True)
+class QuarterCarVariances:
+    """Stationary variances of a quarter car on a w = 2 ISO 8608 road.
+
+    Attributes
+    ----------
+    body_acceleration : float
+        var(z_s''), (m/s^2)^2 (comfort).
+    suspension_travel : float
+        var(z_s - z_u), m^2 (rattle space).
+    tire_load : float
+        var(F_t) of the dynamic tire force, N^2 (road holding).
+    """
+
+    body_acceleration: float
+    suspension_travel: float
+    tire_load: float
+
+
+def response_variances(params, road_class, speed):
+    """Closed-form variances of body acceleration, suspension travel and tire load.
+
+    For the band-unlimited ISO 8608 road with w = 2 (white road velocity of
+    one-sided PSD S, :func:`road_velocity_psd`); formulas in the module docstring.
+    They are the solution of the Lyapunov equation A P + P A^T + B B^T S / 2 = 0 of
+    :func:`state_space` (S / 2 is the two-sided intensity).
+
+    Parameters
+    ----------
+    params : QuarterCarParameters
+    road_class : str or float
+        ISO 8608 class "A".."H", or Gd(n0) in m^3.
+    speed : float
+        m/s.
+
+    Returns
+    -------
+    QuarterCarVariances
+        In (m/s^2)^2, m^2 and N^2.
+
+    Examples
+    --------
+    Variances grow as v and as Gd(n0) (one class rougher: 4 times):
+
+    >>> a = response_variances(BAJA_FRONT, "C", 10.0)
+    >>> b = response_variances(BAJA_FRONT, "D", 20.0)
+    >>> round(b.tire_load / a.tire_load, 12), round(b.suspension_travel / a.suspension_travel, 12)
+    (8.0, 8.0)
+
+    The body of Table 2's front corner on class C at 36 km/h, RMS in m/s^2:
+
+    >>> round(float(np.sqrt(a.body_acceleration)), 2)
+    2.4
+    """
+    _check_params(params)
+    S = road_velocity_psd(road_class, speed)
+    p = params
+    ks, cs, kt = p.suspension_stiffness, p.suspension_damping, p.tire_stiffness
+    ms, mu = p.sprung_mass, p.unsprung_mass
+    total = ms + mu
+    body = S / 4 * (kt * cs / ms**2 + ks**2 * total / (ms**2 * cs))
+    travel = S / 4 * total / cs
+    tire_per_inverse_damping = ks**2 * total**2 / ms + mu * (kt - ks * total / ms) ** 2
+    tire = S / 4 * (kt * total**2 * cs / ms**2 + tire_per_inverse_damping / cs)
+    return QuarterCarVariances(float(body), float(travel), float(tire))
+
+
+def optimum_damping(params=BAJA_FRONT, criterion="comfort"):
+    """Suspension damping that minimises one variance on a w = 2 road, in N s/m.
+
+    Each variance is a / c_s + b c_s (module docstring), minimal at c_s = sqrt(a / b);
+    the optimum does not depend on road class or speed.
+
+    - ``"comfort"``: body acceleration, c_s = k_s sqrt((m_s + m_u) / k_t).
+    - ``"road_holding"``: dynamic tire load,
+      c_s = sqrt(m_s k_s^2 + m_s^2 m_u (k_t - k_s M / m_s)^2 / M^2) / sqrt(k_t), M = m_s + m_u.
+
+    Suspension travel has no optimum: its variance S M / (4 c_s) only falls.
+
+    Parameters
+    ----------
+    params : QuarterCarParameters, optional
+        Its ``suspension_damping`` is ignored.
+    criterion : {"comfort", "road_holding"}, optional
+
+    Returns
+    -------
+    float
+        N s/m.
+
+    Examples
+    --------
+    Table 2's front corner would be most comfortable, and hold the road best, with
+    less than half its 1521 N s/m:
+
+    >>> [round(optimum_damping(BAJA_FRONT, c)) for c in ("comfort", "road_holding")]
+    [584, 616]
+    """
+    _check_params(params)
+    p = params
+    ks, kt = p.suspension_stiffness, p.tire_stiffness
+    ms, mu = p.sprung_mass, p.unsprung_mass
+    total = ms + mu
+    if criterion == "comfort":
+        return ks * math.sqrt(total / kt)
+    if criterion == "road_holding":
+        a = ks**2 * total**2 / ms + mu * (kt - ks * total / ms) ** 2
+        b = kt * total**2 / ms**2
+        return math.sqrt(a / b)
+    raise ValueError(f"criterion must be 'comfort' or 'road_holding', got {criterion!r}")
