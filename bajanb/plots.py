@@ -186,3 +186,390 @@ def plot_mode_shapes(frequencies, shapes, axes=None):
         ax.set_xticks(range(len(DOF_NAMES)), short, rotation=90, fontsize=8)
         ax.set_title(f"mode {j + 1}: {frequencies[j]:.4f} Hz", fontsize=9)
     return axes
+
+
+# --- The car in motion: side and rear view, mode shapes, and a Play/slider widget ---
+
+WHEEL_RADIUS = 0.28
+"""Tire radius drawn in the side and rear views, in m (drawing only)."""
+
+BODY_HEIGHT = 0.65
+"""Height of the body's corners above the road at rest in the drawings, in m."""
+
+SEAT_HEIGHT = 0.45
+"""Height of the seat mass above its body point at rest in the drawings, in m."""
+
+
+def car_geometry(u, road, params=BAJA, exaggeration=1.0):
+    """Heights of the drawn points of the car at one instant, in m (no drawing).
+
+    Every height is its rest height plus `exaggeration` times the displacement the
+    model gives: tire contact = road input; wheel centre = ``WHEEL_RADIUS`` + z5..z8;
+    body corner at (x, y) = ``BODY_HEIGHT`` + z2 - x z3 - y z4 (the sign convention of
+    :mod:`bajanb.fullcar`); seat mass = ``BODY_HEIGHT + SEAT_HEIGHT`` + z1, above its
+    body point at (l_s, b_s).
+
+    Parameters
+    ----------
+    u : array_like, shape (8,)
+        DoF displacements (order of :func:`bajanb.fullcar.matrices`), m and rad.
+    road : array_like, shape (4,)
+        Road inputs FR, FL, RL, RR in m.
+    params : FullCarParameters, optional
+    exaggeration : float, optional
+        Scale on every displacement (1 = true size), dimensionless.
+
+    Returns
+    -------
+    dict of str to ndarray
+        ``"x"``, ``"y"`` (4,): corner positions FR, FL, RL, RR (x forward, y left);
+        ``"road"``, ``"wheel_centre"``, ``"body_corner"`` (4,): heights per corner;
+        ``"seat_x"``, ``"seat_y"``, ``"seat_base"``, ``"seat"``: seat position, the
+        height of its body point and of the seat mass. All in m.
+
+    Examples
+    --------
+    One centimetre of pure body heave lifts every corner by one centimetre:
+
+    >>> g = car_geometry([0, 0.01, 0, 0, 0, 0, 0, 0], np.zeros(4))
+    >>> np.round(g["body_corner"] - BODY_HEIGHT, 12).tolist()
+    [0.01, 0.01, 0.01, 0.01]
+    """
+    u = np.asarray(u, dtype=float)
+    road = np.asarray(road, dtype=float)
+    if u.shape != (8,):
+        raise ValueError(f"u must have shape (8,) (the 8 DoF), got {u.shape}")
+    if road.shape != (4,):
+        raise ValueError(f"road must have shape (4,) (FR, FL, RL, RR), got {road.shape}")
+    x, y = np.array(params.corner_positions).T
+    scaled = exaggeration * u
+
+    def body_point(px, py):
+        return BODY_HEIGHT + scaled[1] - px * scaled[2] - py * scaled[3]
+
+    return {
+        "x": x,
+        "y": y,
+        "road": exaggeration * road,
+        "wheel_centre": WHEEL_RADIUS + scaled[4:],
+        "body_corner": body_point(x, y),
+        "seat_x": params.seat_x,
+        "seat_y": params.seat_y,
+        "seat_base": body_point(params.seat_x, params.seat_y),
+        "seat": BODY_HEIGHT + SEAT_HEIGHT + scaled[0],
+    }
+
+
+def _car_axes(axes):
+    import matplotlib.pyplot as plt
+
+    if axes is None:
+        fig, axes = plt.subplots(
+            1, 2, figsize=(10, 3.2), gridspec_kw={"width_ratios": [2.2, 1.0]}, layout="constrained"
+        )
+    for ax in axes:
+        ax.cla()
+    return axes
+
+
+def draw_car(
+    u,
+    road,
+    params=BAJA,
+    axes=None,
+    exaggeration=1.0,
+    road_line=None,
+    ylim=None,
+    title=None,
+):
+    """Side view (right side, front to the right) and rear view of the car at one instant.
+
+    Draws what :func:`car_geometry` computes: tires as circles about the wheel centres,
+    the body as a line through its corners, springs as straight links, the seat as a
+    box, the road under the tires. Clears and redraws `axes`, so an animation can
+    redraw one figure.
+
+    Parameters
+    ----------
+    u : array_like, shape (8,)
+        DoF displacements, m and rad.
+    road : array_like, shape (4,)
+        Road inputs FR, FL, RL, RR in m.
+    params : FullCarParameters, optional
+    axes : (Axes, Axes), optional
+        Side and rear view; a new figure if None.
+    exaggeration : float, optional
+        Scale on every displacement, dimensionless.
+    road_line : (ndarray, ndarray), optional
+        x (m, forward of the centre of mass) and height (m, unscaled) of the right
+        track, drawn in the side view; else a line through the two contact points.
+    ylim : (float, float), optional
+        Height limits in m of both views (fixed limits keep an animation still).
+    title : str, optional
+
+    Returns
+    -------
+    dict
+        ``"figure"``, ``"side"``, ``"rear"`` (Axes), ``"geometry"`` (of :func:`car_geometry`),
+        ``"side_wheels"`` (Circles FR, RR), ``"rear_wheels"`` (Circles RL, RR),
+        ``"side_body"``, ``"rear_body"`` (Line2D), ``"side_road"``, ``"rear_road"`` (Line2D).
+    """
+    from matplotlib.patches import Circle, Rectangle
+
+    g = car_geometry(u, road, params, exaggeration)
+    side, rear = _car_axes(axes)
+    artists = {"figure": side.figure, "side": side, "rear": rear, "geometry": g}
+    right_side, rear_axle = (0, 3), (2, 3)  # FR, RR seen from the right; RL, RR from behind
+    # side view: x forward to the right
+    if road_line is None:  # flat ahead of and behind the tires, straight between them
+        road_x = g["x"][[3, 3, 0, 0]] + np.array([-0.6, 0.0, 0.0, 0.6])
+        road_z = g["road"][[3, 3, 0, 0]]
+    else:
+        road_x = np.asarray(road_line[0], dtype=float)
+        road_z = exaggeration * np.asarray(road_line[1], dtype=float)
+    (artists["side_road"],) = side.plot(road_x, road_z, color="tab:brown", lw=1.5)
+    wheels = []
+    for j in right_side:
+        x, centre = g["x"][j], g["wheel_centre"][j]
+        wheels.append(side.add_patch(Circle((x, centre), WHEEL_RADIUS, fc="0.8", ec="0.2")))
+        side.plot([x, x], [centre, g["body_corner"][j]], color="0.3", lw=2)
+        side.plot(x, g["road"][j], "v", color="tab:brown", ms=5)
+    artists["side_wheels"] = wheels
+    (artists["side_body"],) = side.plot(
+        g["x"][[3, 0]], g["body_corner"][[3, 0]], color="tab:blue", lw=4, solid_capstyle="round"
+    )
+    seat_x = g["seat_x"]
+    side.plot([seat_x, seat_x], [g["seat_base"], g["seat"]], color="0.3", lw=1.5)
+    side.add_patch(Rectangle((seat_x - 0.15, g["seat"]), 0.3, 0.12, fc="tab:orange", ec="0.2"))
+    side.set_xlim(road_x.min(), road_x.max())
+    side.set_title("side view (right side), front to the right", fontsize=9)
+    side.set_xlabel("x (m)")
+    side.set_ylabel("height (m)")
+    # rear view: seen from behind, the car's left (+y) is on the left
+    screen = -g["y"]
+    (artists["rear_road"],) = rear.plot(
+        screen[list(rear_axle)] + np.array([-0.4, 0.4]),
+        np.interp(
+            screen[list(rear_axle)] + np.array([-0.4, 0.4]),
+            screen[list(rear_axle)],
+            g["road"][list(rear_axle)],
+        ),
+        color="tab:brown",
+        lw=1.5,
+    )
+    wheels = []
+    for j in rear_axle:
+        h, centre = screen[j], g["wheel_centre"][j]
+        wheels.append(
+            rear.add_patch(
+                Rectangle(
+                    (h - 0.1, centre - WHEEL_RADIUS), 0.2, 2 * WHEEL_RADIUS, fc="0.8", ec="0.2"
+                )
+            )
+        )
+        rear.plot([h, h], [centre, g["body_corner"][j]], color="0.3", lw=2)
+        rear.plot(h, g["road"][j], "v", color="tab:brown", ms=5)
+    artists["rear_wheels"] = wheels
+    (artists["rear_body"],) = rear.plot(
+        screen[list(rear_axle)],
+        g["body_corner"][list(rear_axle)],
+        color="tab:blue",
+        lw=4,
+        solid_capstyle="round",
+    )
+    rear.plot([-g["seat_y"]] * 2, [g["seat_base"], g["seat"]], color="0.3", lw=1.5)
+    rear.add_patch(Rectangle((-g["seat_y"] - 0.2, g["seat"]), 0.4, 0.12, fc="tab:orange", ec="0.2"))
+    rear.set_xlim(-1.1, 1.1)
+    rear.set_title("rear view, car's left on the left", fontsize=9)
+    rear.set_xlabel("-y (m)")
+    for ax in (side, rear):
+        ax.set_aspect("equal")
+        if ylim is not None:
+            ax.set_ylim(*ylim)
+    if title:
+        side.figure.suptitle(title, fontsize=10)
+    return artists
+
+
+def simulation_frame(result, i, axes=None, exaggeration=1.0, ylim=None):
+    """Draw a :class:`bajanb.simulation.SimulationResult` at time index `i` (:func:`draw_car`).
+
+    The side view's road is the right track around the car: the height that the
+    front-right wheel meets at t_i + (x - l_f) / v, i.e. the road the car has driven
+    over behind it and the road ahead, within the record.
+
+    Parameters
+    ----------
+    result : SimulationResult
+    i : int
+        Time index, 0 <= i < len(result.t).
+    axes, exaggeration, ylim
+        As in :func:`draw_car`; if `ylim` is None the view follows the mean road
+        height under the four tires (the camera rides along with the car).
+
+    Returns
+    -------
+    dict
+        As :func:`draw_car`.
+    """
+    count = len(result.t)
+    if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= i < count:
+        raise ValueError(f"i must be an integer time index in [0, {count}), got {i!r}")
+    p = result.params
+    axles = [-p.rear_axle_distance, p.front_axle_distance]
+    x = np.union1d(np.linspace(axles[0] - 1.5, axles[1] + 1.5, 160), axles)
+    times = result.t[i] + (x - p.front_axle_distance) / result.speed
+    heights = np.interp(times, result.t, result.z[:, 0])
+    if ylim is None:  # the camera rides along: centred on the road under the car
+        centre = exaggeration * float(np.mean(result.z[i]))
+        ylim = (centre - 0.45, centre + BODY_HEIGHT + SEAT_HEIGHT + 0.35)
+    title = f"t = {result.t[i]:.2f} s, {result.speed * 3.6:.0f} km/h"
+    return draw_car(result.u[i], result.z[i], p, axes, exaggeration, (x, heights), ylim, title)
+
+
+def mode_shape_frame(shape, phase, params=BAJA, axes=None, amplitude=0.1, frequency=None):
+    """Draw one mode shape at one phase of its cycle: u = amplitude * shape * cos(phase).
+
+    The shape is scaled so its largest entry is `amplitude` (m or rad); the road is flat.
+
+    Parameters
+    ----------
+    shape : array_like, shape (8,)
+        Mode shape (a column of :attr:`bajanb.modal.Modes.shapes`).
+    phase : float
+        rad.
+    params : FullCarParameters, optional
+    axes : (Axes, Axes), optional
+    amplitude : float, optional
+        Largest displacement drawn, m (or rad).
+    frequency : float, optional
+        Hz, for the title.
+
+    Returns
+    -------
+    dict
+        As :func:`draw_car`.
+    """
+    shape = np.asarray(shape, dtype=float)
+    if shape.shape != (8,) or not np.any(shape):
+        raise ValueError(f"shape must be a non-zero array of shape (8,), got {shape.shape}")
+    u = amplitude * shape / np.abs(shape).max() * np.cos(phase)
+    title = "mode shape" + (f", {frequency:.3f} Hz" if frequency is not None else "")
+    ylim = (-amplitude - 0.05, BODY_HEIGHT + SEAT_HEIGHT + amplitude + 0.2)
+    return draw_car(u, np.zeros(4), params, axes, 1.0, None, ylim, title)
+
+
+def animate(draw_frame, frames, interval_ms=60, description="frame", **controls):
+    """A Play button linked to an IntSlider that redraws one figure: the notebook's animations.
+
+    Parameters
+    ----------
+    draw_frame : callable
+        ``draw_frame(i, **values)`` draws frame `i` (0 <= i < `frames`) and returns a
+        matplotlib Figure (the same one each time, so that nothing piles up).
+    frames : int
+        Number of frames.
+    interval_ms : int, optional
+        Time between frames while playing, ms.
+    description : str, optional
+        The slider's label.
+    **controls : ipywidgets widgets
+        More controls; each value change redraws, their values passed by name.
+
+    Returns
+    -------
+    ipywidgets.VBox
+        ``children[0]`` the HBox (Play, IntSlider, *controls), ``children[1]`` the
+        Output with the figure. ``jslink`` keeps Play and slider in step in the browser.
+    """
+    import ipywidgets as widgets
+    from IPython.display import display
+
+    if isinstance(frames, bool) or not isinstance(frames, (int, np.integer)) or frames < 1:
+        raise ValueError(f"frames must be a positive integer, got {frames!r}")
+    play = widgets.Play(min=0, max=frames - 1, step=1, value=0, interval=interval_ms)
+    slider = widgets.IntSlider(min=0, max=frames - 1, value=0, description=description)
+    widgets.jslink((play, "value"), (slider, "value"))
+    out = widgets.Output()
+
+    def redraw(_=None):
+        values = {name: widget.value for name, widget in controls.items()}
+        figure = draw_frame(slider.value, **values)
+        with out:
+            out.clear_output(wait=True)
+            display(figure)
+
+    slider.observe(redraw, names="value")
+    for widget in controls.values():
+        widget.observe(redraw, names="value")
+    redraw()
+    return widgets.VBox([widgets.HBox([play, slider, *controls.values()]), out])
+
+
+def _still_figure():
+    import matplotlib.pyplot as plt
+
+    axes = _car_axes(None)
+    plt.close(axes[0].figure)  # shown by the animation's Output only, not again at cell end
+    return axes
+
+
+def animate_simulation(result, step=20, exaggeration=1.0, interval_ms=60):
+    """Play a simulation: :func:`simulation_frame` every `step` samples, in one figure.
+
+    Parameters
+    ----------
+    result : SimulationResult
+    step : int, optional
+        Samples between frames (20 at dt = 1 ms: 50 frames per simulated second).
+    exaggeration : float, optional
+    interval_ms : int, optional
+
+    Returns
+    -------
+    ipywidgets.VBox
+        See :func:`animate`.
+    """
+    axes = _still_figure()
+    frames = (len(result.t) - 1) // step + 1
+
+    def draw(i):
+        return simulation_frame(result, i * step, axes, exaggeration)["figure"]
+
+    return animate(draw, frames, interval_ms, description="frame")
+
+
+def animate_modes(frequencies, shapes, params=BAJA, phases=24, amplitude=0.1, interval_ms=60):
+    """Play each mode shape over one cycle (:func:`mode_shape_frame`); a slider picks the mode.
+
+    Parameters
+    ----------
+    frequencies : ndarray, shape (n,)
+        Hz.
+    shapes : ndarray, shape (8, n)
+        Mode shapes as columns.
+    params : FullCarParameters, optional
+    phases : int, optional
+        Frames per cycle.
+    amplitude : float, optional
+        m (or rad).
+    interval_ms : int, optional
+
+    Returns
+    -------
+    ipywidgets.VBox
+        See :func:`animate`; the extra control is the mode number (1-based).
+    """
+    import ipywidgets as widgets
+
+    axes = _still_figure()
+    count = np.asarray(shapes).shape[1]
+    mode = widgets.IntSlider(min=1, max=count, value=1, description="mode")
+
+    def draw(i, mode):
+        phase = 2 * np.pi * i / phases
+        return mode_shape_frame(
+            shapes[:, mode - 1], phase, params, axes, amplitude, frequencies[mode - 1]
+        )["figure"]
+
+    return animate(draw, phases, interval_ms, description="phase", mode=mode)
