@@ -120,6 +120,39 @@ def check(key: str, value) -> bool:
 
 # --- notebook 02 ---
 
+
+@answer("02.1", rtol=0.01, hint="ride rate: the suspension and the tire in series, on m_s.")
+def _rear_body_bounce_frequency():
+    from .quartercar import BAJA_REAR
+
+    return BAJA_REAR.body_frequency  # Hz
+
+
+@answer("02.2", rtol=0.02, hint="var = S M / (4 c_s) with S = (2 pi n0)^2 Gd(n0) v; then sqrt.")
+def _front_travel_rms_class_d_15():
+    from .quartercar import BAJA_FRONT, response_variances
+
+    return response_variances(BAJA_FRONT, "D", 15.0).suspension_travel ** 0.5  # m
+
+
+@answer(
+    "02.3", rtol=0.02, hint="minimise a / c + b c: c = sqrt(a / b) = k_s sqrt((m_s + m_u) / k_t)."
+)
+def _rear_comfort_damping():
+    from .quartercar import BAJA_REAR, optimum_damping
+
+    return optimum_damping(BAJA_REAR, "comfort")  # N s/m
+
+
+@answer("02.4", rtol=0.02, hint="the variance grows as v: solve var(v) = (F_static / 3)^2 for v.")
+def _front_speed_tire_rms_third_of_static_class_c():
+    from .quartercar import BAJA_FRONT, GRAVITY, response_variances
+
+    static = (BAJA_FRONT.sprung_mass + BAJA_FRONT.unsprung_mass) * GRAVITY
+    per_speed = response_variances(BAJA_FRONT, "C", 1.0).tire_load  # N^2 at 1 m/s
+    return (static / 3) ** 2 / per_speed  # m/s
+
+
 # --- notebook 03 ---
 
 # --- notebook 04 ---
