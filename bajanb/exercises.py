@@ -161,6 +161,45 @@ def _front_speed_tire_rms_third_of_static_class_c():
 
 # --- notebook 06 ---
 
+
+@answer("06.1", rtol=0.01, hint="heave input (z_f + z_r) / 2 vanishes where f l / v = 1/2.")
+def _first_heave_notch_at_15():
+    from .fullcar import BAJA
+
+    return 15.0 / (2 * BAJA.wheelbase)  # Hz
+
+
+@answer(
+    "06.2", rtol=0.01, hint="put the first heave notch v / (2 l) on the lowest natural frequency."
+)
+def _speed_heave_notch_on_first_mode():
+    from .fullcar import BAJA, matrices
+    from .modal import modal_analysis
+
+    M, _, K = matrices(BAJA)
+    return 2 * BAJA.wheelbase * modal_analysis(M, K).frequencies[0]  # m/s
+
+
+@answer(
+    "06.3", rtol=0.02, hint="(1 - sqrt(gamma)) / (1 + sqrt(gamma)) with gamma of Eq. 3 at n = 0.1."
+)
+def _roll_to_heave_input_at_10_m():
+    from .road import coherence
+
+    root = float(coherence(0.1 * 10.0, 10.0)) ** 0.5  # n = 0.1 cycles/m at any speed
+    return (1 - root) / (1 + root)  # dimensionless
+
+
+@answer("06.4", rtol=0.02, hint="log(rms(20) / rms(10)) / log(2), rms from spectral_response.")
+def _seat_exponent_10_to_20():
+    import math
+
+    from .spectral import spectral_response
+
+    low, high = (spectral_response("C", v).acceleration_rms[0] for v in (10.0, 20.0))
+    return math.log(high / low) / math.log(2.0)  # dimensionless
+
+
 # --- notebook 07 ---
 
 # --- notebook 08 ---
