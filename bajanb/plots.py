@@ -459,7 +459,7 @@ def mode_shape_frame(shape, phase, params=BAJA, axes=None, amplitude=0.1, freque
     return draw_car(u, np.zeros(4), params, axes, 1.0, None, ylim, title)
 
 
-def animate(draw_frame, frames, interval_ms=60, description="frame", **controls):
+def animate(draw_frame, frames, interval_ms=150, description="frame", **controls):
     """A Play button linked to an IntSlider that redraws one figure: the notebook's animations.
 
     Parameters
@@ -470,7 +470,8 @@ def animate(draw_frame, frames, interval_ms=60, description="frame", **controls)
     frames : int
         Number of frames.
     interval_ms : int, optional
-        Time between frames while playing, ms.
+        Time between frames while playing, ms (each frame is drawn by the kernel and
+        sent as a PNG, about 0.1 s; a shorter interval only queues frames).
     description : str, optional
         The slider's label.
     **controls : ipywidgets widgets
@@ -510,18 +511,20 @@ def _still_figure():
     import matplotlib.pyplot as plt
 
     axes = _car_axes(None)
+    axes[0].figure.set_dpi(80)  # each frame is a PNG sent to the browser: keep it light
     plt.close(axes[0].figure)  # shown by the animation's Output only, not again at cell end
     return axes
 
 
-def animate_simulation(result, step=20, exaggeration=1.0, interval_ms=60):
+def animate_simulation(result, step=25, exaggeration=1.0, interval_ms=150):
     """Play a simulation: :func:`simulation_frame` every `step` samples, in one figure.
 
     Parameters
     ----------
     result : SimulationResult
     step : int, optional
-        Samples between frames (20 at dt = 1 ms: 50 frames per simulated second).
+        Samples between frames (25 at dt = 1 ms: 40 frames per simulated second, played
+        at one frame per `interval_ms`, i.e. in slow motion).
     exaggeration : float, optional
     interval_ms : int, optional
 
@@ -539,7 +542,7 @@ def animate_simulation(result, step=20, exaggeration=1.0, interval_ms=60):
     return animate(draw, frames, interval_ms, description="frame")
 
 
-def animate_modes(frequencies, shapes, params=BAJA, phases=24, amplitude=0.1, interval_ms=60):
+def animate_modes(frequencies, shapes, params=BAJA, phases=24, amplitude=0.1, interval_ms=150):
     """Play each mode shape over one cycle (:func:`mode_shape_frame`); a slider picks the mode.
 
     Parameters

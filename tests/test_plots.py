@@ -1,15 +1,11 @@
 """The drawing functions of the car in motion: geometry right, artists where it says."""
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
 
-matplotlib.use("Agg")  # tests only draw off screen; notebooks keep their inline backend
-
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-
-from bajanb import BAJA, matrices, modal_analysis, simulate  # noqa: E402
-from bajanb.plots import (  # noqa: E402
+from bajanb import BAJA, matrices, modal_analysis, simulate
+from bajanb.plots import (
     BODY_HEIGHT,
     SEAT_HEIGHT,
     WHEEL_RADIUS,
@@ -127,7 +123,7 @@ def test_animate_links_play_and_slider_and_redraws(short_run):
     slider.value = 3
     scale.value = 1.0
     assert calls == [(0, 2.0), (3, 2.0), (3, 1.0)]
-    assert animate_simulation(short_run, step=100).children[0].children[1].max == 19
+    assert animate_simulation(short_run, step=100).children[0].children[1].max == 19  # 2000 samples
     M, _, K = matrices()
     modes = animate_modes(*modal_analysis(M, K), phases=12)
     assert modes.children[0].children[1].max == 11
