@@ -11,7 +11,7 @@ import scipy.integrate
 import scipy.linalg
 import scipy.optimize
 
-from bajanb import BAJA, GRAVITY, static_wheel_loads
+from bajanb import BAJA, GRAVITY, quartercar, static_wheel_loads
 from bajanb.quartercar import (
     BAJA_FRONT,
     BAJA_REAR,
@@ -171,6 +171,7 @@ def test_table_2_numbers_are_the_full_cars():
     assert BAJA_FRONT.tire_stiffness == p.front_tire_stiffness
     assert BAJA_REAR.tire_stiffness == p.rear_tire_stiffness
     assert ISO_8608_CLASSES == CLASSES
+    assert quartercar.GRAVITY == GRAVITY
 
 
 def test_road_velocity_psd_is_the_height_psd_times_omega_squared():
