@@ -192,6 +192,39 @@ def _class_closest_to_10_cm():
 
 # --- notebook 02 ---
 
+
+@answer("02.1", rtol=0.01, hint="ride rate: the suspension and the tire in series, on m_s.")
+def _rear_body_bounce_frequency():
+    from .quartercar import BAJA_REAR
+
+    return BAJA_REAR.body_frequency  # Hz
+
+
+@answer("02.2", rtol=0.02, hint="var = S M / (4 c_s) with S = (2 pi n0)^2 Gd(n0) v; then sqrt.")
+def _front_travel_rms_class_d_15():
+    from .quartercar import BAJA_FRONT, response_variances
+
+    return response_variances(BAJA_FRONT, "D", 15.0).suspension_travel ** 0.5  # m
+
+
+@answer(
+    "02.3", rtol=0.02, hint="minimise a / c + b c: c = sqrt(a / b) = k_s sqrt((m_s + m_u) / k_t)."
+)
+def _rear_comfort_damping():
+    from .quartercar import BAJA_REAR, optimum_damping
+
+    return optimum_damping(BAJA_REAR, "comfort")  # N s/m
+
+
+@answer("02.4", rtol=0.02, hint="the variance grows as v: solve var(v) = (F_static / 3)^2 for v.")
+def _front_speed_tire_rms_third_of_static_class_c():
+    from .quartercar import BAJA_FRONT, GRAVITY, response_variances
+
+    static = (BAJA_FRONT.sprung_mass + BAJA_FRONT.unsprung_mass) * GRAVITY
+    per_speed = response_variances(BAJA_FRONT, "C", 1.0).tire_load  # N^2 at 1 m/s
+    return (static / 3) ** 2 / per_speed  # m/s
+
+
 # --- notebook 03 ---
 
 
@@ -303,6 +336,45 @@ def _seat_growth_5_to_20():
 
 
 # --- notebook 06 ---
+
+
+@answer("06.1", rtol=0.01, hint="heave input (z_f + z_r) / 2 vanishes where f l / v = 1/2.")
+def _first_heave_notch_at_15():
+    from .fullcar import BAJA
+
+    return 15.0 / (2 * BAJA.wheelbase)  # Hz
+
+
+@answer(
+    "06.2", rtol=0.01, hint="put the first heave notch v / (2 l) on the lowest natural frequency."
+)
+def _speed_heave_notch_on_first_mode():
+    from .fullcar import BAJA, matrices
+    from .modal import modal_analysis
+
+    M, _, K = matrices(BAJA)
+    return 2 * BAJA.wheelbase * modal_analysis(M, K).frequencies[0]  # m/s
+
+
+@answer(
+    "06.3", rtol=0.02, hint="(1 - sqrt(gamma)) / (1 + sqrt(gamma)) with gamma of Eq. 3 at n = 0.1."
+)
+def _roll_to_heave_input_at_10_m():
+    from .road import coherence
+
+    root = float(coherence(0.1 * 10.0, 10.0)) ** 0.5  # n = 0.1 cycles/m at any speed
+    return (1 - root) / (1 + root)  # dimensionless
+
+
+@answer("06.4", rtol=0.02, hint="log(rms(20) / rms(10)) / log(2), rms from spectral_response.")
+def _seat_exponent_10_to_20():
+    import math
+
+    from .spectral import spectral_response
+
+    low, high = (spectral_response("C", v).acceleration_rms[0] for v in (10.0, 20.0))
+    return math.log(high / low) / math.log(2.0)  # dimensionless
+
 
 # --- notebook 07 ---
 
