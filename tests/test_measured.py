@@ -1,0 +1,412 @@
+"""From a logged run to the road class, the car's parameters and a setup (bajanb.measured)."""
+
+import warnings
+
+import numpy as np
+import pytest
+
+from bajanb import BAJA, ConvergenceError, spectral_response, static_wheel_loads
+from bajanb.comfort import crest_factor, mtvv, rms, vdv, weight
+from bajanb.design import scale_suspension
+from bajanb.measured import (
+    LOG_CHANNELS,
+    SCALE_NAMES,
+    Log,
+    RoughnessFit,
+    SuspensionFit,
+    _RideModel,
+    class_of,
+    classify_profile,
+    estimate_roughness,
+    identify_suspension,
+    optimise_setup,
+    read_log,
+    ride_report,
+    static_sag,
+    synthetic_log,
+    synthetic_profile,
+    write_log,
+)
+from bajanb.road import CLASS_BOUNDS, CLASSES, road_profile
+
+
+def write(tmp_path, text, name="log.csv"):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def sine_csv(rows=300, fs=100.0, header="t,seat_az,fl_az"):
+    lines = [header]
+    for j in range(rows):
+        t = j / fs
+        lines.append(f"{t:.6f},{np.sin(2 * np.pi * t):.6f},{t:.6f}")
+    return lines
+
+
+# ----------------------------------------------------------------- read_log
+
+
+def test_write_then_read_gives_the_log_back(tmp_path):
+    log = synthetic_log(duration=10.0, fs=100.0, seed=1)
+    write_log(log, tmp_path / "run.csv")
+    back = read_log(tmp_path / "run.csv")
+    assert back.fs == pytest.approx(100.0, rel=1e-9)
+    assert set(back.channels) == set(log.channels)
+    for name, values in log.channels.items():
+        assert np.allclose(back.channels[name], values, rtol=1e-5, atol=1e-9 * np.abs(values).max())
+
+
+def test_channels_and_units_are_selected_and_converted(tmp_path):
+    lines = ["time_ms,seat_g,other"] + [f"{10 * j},{0.5},{j}" for j in range(300)]
+    log = read_log(
+        write(tmp_path, "\n".join(lines)),
+        time="time_ms",
+        channels=["seat_g"],
+        units={"time_ms": "ms", "seat_g": "g"},
+    )
+    assert list(log.channels) == ["seat_g"]
+    assert log.fs == pytest.approx(100.0)
+    assert np.allclose(log.channels["seat_g"], 0.5 * 9.80665)
+
+
+def test_a_missing_column_names_the_file_and_line_1(tmp_path):
+    path = write(tmp_path, "\n".join(sine_csv()))
+    with pytest.raises(ValueError, match=r"log.csv, line 1: no column 'rr_az'"):
+        read_log(path, channels=["rr_az"])
+    with pytest.raises(ValueError, match=r"line 1: no column 'time'"):
+        read_log(path, time="time")
+
+
+def test_text_in_a_number_field_names_line_and_column(tmp_path):
+    lines = sine_csv()
+    lines[5] = "0.040000,0.25,abc"
+    with pytest.raises(ValueError, match=r"log.csv, line 6, column 3 \('fl_az'\): 'abc' is not"):
+        read_log(write(tmp_path, "\n".join(lines)))
+
+
+def test_time_that_does_not_increase_names_the_line(tmp_path):
+    lines = sine_csv()
+    lines[10] = lines[9]
+    with pytest.raises(ValueError, match=r"line 11, column 1 \('t'\): time .* does not increase"):
+        read_log(write(tmp_path, "\n".join(lines)))
+
+
+def test_fewer_than_2_s_is_an_error(tmp_path):
+    with pytest.raises(ValueError, match=r"log.csv: 1.99 s of data .* at least 2 s"):
+        read_log(write(tmp_path, "\n".join(sine_csv(rows=200))))
+
+
+def test_a_run_of_11_missing_values_is_an_error_naming_the_lines(tmp_path):
+    lines = sine_csv()
+    for row in range(20, 31):  # 11 rows: lines 21 to 31
+        t, _, fl = lines[row].split(",")
+        lines[row] = f"{t},,{fl}"
+    with pytest.raises(ValueError, match=r"lines 21 to 31, column 2 \('seat_az'\): 11 missing"):
+        read_log(write(tmp_path, "\n".join(lines)))
+
+
+def test_a_short_missing_run_is_interpolated_with_a_warning_that_counts(tmp_path):
+    lines = sine_csv()
+    for row in range(40, 50):  # 10 rows of a linear channel
+        t, seat, _ = lines[row].split(",")
+        lines[row] = f"{t},{seat},nan"
+    with pytest.warns(UserWarning, match=r"column 3 \('fl_az'\): interpolated 10 missing"):
+        log = read_log(write(tmp_path, "\n".join(lines)))
+    assert np.allclose(log.channels["fl_az"], log.t, atol=1e-6)  # the channel is t itself
+
+
+def test_uneven_sampling_within_1_percent_is_resampled_to_the_mean_rate(tmp_path):
+    rng = np.random.default_rng(0)
+    t = np.cumsum(0.01 * (1 + 0.008 * rng.uniform(-1, 1, 400)))
+    lines = ["t,x"] + [f"{a:.8f},{3 * a:.8f}" for a in t]
+    log = read_log(write(tmp_path, "\n".join(lines)))
+    assert log.fs == pytest.approx((t.size - 1) / (t[-1] - t[0]), rel=1e-9)
+    assert np.allclose(np.diff(log.t), 1 / log.fs)
+    assert np.allclose(log.channels["x"], 3 * log.t, atol=1e-6)
+
+
+def test_uneven_sampling_above_1_percent_is_an_error(tmp_path):
+    lines = sine_csv()
+    t, seat, fl = lines[100].split(",")
+    lines[100] = f"{float(t) + 0.002:.6f},{seat},{fl}"
+    with pytest.raises(ValueError, match=r"line 101, column 1 \('t'\): the time step .* % off"):
+        read_log(write(tmp_path, "\n".join(lines)))
+
+
+def test_unknown_units_name_the_argument(tmp_path):
+    path = write(tmp_path, "\n".join(sine_csv()))
+    with pytest.raises(ValueError, match=r"units\['seat_az'\]"):
+        read_log(path, units={"seat_az": "furlong"})
+    with pytest.raises(ValueError, match=r"units\['nope'\]"):
+        read_log(path, units={"nope": "g"})
+
+
+# ----------------------------------------------------------------- ride_report
+
+
+def test_ride_report_is_bajanb_comfort_on_the_seat_channel():
+    log = synthetic_log(duration=60.0, fs=200.0, seed=3)
+    report = ride_report(log, seat="seat_az", exposure_hours=2.0)
+    a_w = weight(log.channels["seat_az"] - log.channels["seat_az"].mean(), 200.0, "Wk")
+    assert report.a_w == pytest.approx(rms(a_w))
+    assert report.vdv == pytest.approx(vdv(a_w, 200.0))
+    assert report.mtvv == pytest.approx(mtvv(a_w, 200.0))
+    assert report.crest_factor == pytest.approx(crest_factor(a_w))
+    assert report.exposure_vdv == pytest.approx(report.vdv * (2 * 3600 / 60.0) ** 0.25)
+    text = str(report)
+    for word in ("a_w", "VDV", "MTVV", "crest", "Annex C", "health"):
+        assert word in text
+
+
+def test_ride_report_of_a_stationary_log_agrees_with_the_frequency_domain():
+    log = synthetic_log(road="C", duration=300.0, fs=200.0, noise=0.0, seed=4)
+    model = spectral_response("C", 10.0, curve="Wk").weighted_acceleration_rms[0]
+    assert ride_report(log).a_w == pytest.approx(model, rel=0.02)
+
+
+def test_ride_report_errors_name_the_argument():
+    log = synthetic_log(duration=10.0, seed=0)
+    with pytest.raises(ValueError, match="seat must name a channel"):
+        ride_report(log, seat="driver")
+    with pytest.raises(ValueError, match="exposure_hours"):
+        ride_report(log, exposure_hours=-1.0)
+    with pytest.raises(TypeError, match="log must be a Log"):
+        ride_report({"seat_az": [0.0]})
+
+
+# ----------------------------------------------------------------- classify_profile
+
+
+@pytest.mark.parametrize("waviness", [1.8, 2.0, 2.2])
+@pytest.mark.parametrize("road_class", list(CLASSES))
+def test_profile_classification_is_exact_for_every_class_and_waviness(road_class, waviness):
+    height = synthetic_profile(road_class, 1000.0, 0.05, waviness=waviness, seed=ord(road_class))
+    fit = classify_profile(height, 0.05)
+    assert isinstance(fit, RoughnessFit)
+    assert fit.road_class == road_class
+    assert abs(fit.gd_n0 / CLASSES[road_class] - 1) < 0.10
+    assert abs(fit.waviness - waviness) < 0.05
+
+
+def test_the_package_road_sampled_in_space_is_classified_too():
+    profile = road_profile("F", speed=1.0, duration=1000.0, dt=0.05, seed=8)  # x = t at 1 m/s
+    fit = classify_profile(profile.left, 0.05)
+    assert fit.road_class == "F"
+    assert abs(fit.gd_n0 / CLASSES["F"] - 1) < 0.10 and abs(fit.waviness - 2) < 0.05
+    assert fit.band[0] >= 0.011 and fit.band[1] <= 2.83
+    assert np.allclose(fit.model([0.1]), fit.gd_n0)
+
+
+def test_class_of_uses_the_iso_bounds():
+    for name, (low, high) in CLASS_BOUNDS.items():
+        assert class_of(low * 1.0001 if low else 1e-9) == name
+        assert class_of(min(high, 1e3) * 0.9999) == name
+
+
+def test_classify_profile_errors_name_the_argument():
+    with pytest.raises(ValueError, match="dx"):
+        classify_profile(np.zeros(1000), -0.05)
+    with pytest.raises(ValueError, match="height"):
+        classify_profile(np.r_[np.zeros(999), np.nan], 0.05)
+    with pytest.raises(ValueError, match="too short"):
+        classify_profile(np.random.default_rng(0).standard_normal(200), 0.05)
+
+
+# ----------------------------------------------------------------- estimate_roughness
+
+
+@pytest.mark.parametrize(
+    ("road_class", "channel"),
+    [("B", "body_az"), ("D", "fl_az"), ("F", "body_az"), ("H", "rr_az"), ("E", "seat_az")],
+)
+def test_roughness_from_5_min_of_response_with_5_percent_noise(road_class, channel):
+    log = synthetic_log(road=road_class, duration=300.0, noise=0.05, seed=ord(road_class))
+    estimate = estimate_roughness(log.channels[channel], log.fs, 10.0, LOG_CHANNELS[channel])
+    truth = CLASSES[road_class]
+    assert abs(estimate.gd_n0 / truth - 1) < 0.10
+    assert estimate.road_class == road_class
+    assert estimate.interval[0] <= truth <= estimate.interval[1]
+    assert road_class in estimate.classes
+
+
+def test_estimate_roughness_errors_name_the_argument():
+    x = np.random.default_rng(0).standard_normal(30000)
+    with pytest.raises(ValueError, match="name must be one of"):
+        estimate_roughness(x, 100.0, 10.0, "bonnet")
+    with pytest.raises(ValueError, match="speed"):
+        estimate_roughness(x, 100.0, 0.0, "body")
+    with pytest.raises(ValueError, match="band top"):
+        estimate_roughness(x, 100.0, 10.0, "body", band=(1.0, 60.0))
+    with pytest.raises(ValueError, match="acceleration"):
+        estimate_roughness(x[:100], 100.0, 10.0, "body")
+
+
+# ----------------------------------------------------------------- identify_suspension
+
+HIDDEN_CARS = [
+    dict(front_stiffness=1.6, rear_stiffness=0.6, front_damping=0.7, rear_damping=1.8),
+    dict(front_stiffness=0.55, rear_stiffness=1.9, front_damping=1.4, rear_damping=0.5),
+    dict(front_stiffness=1.2, rear_stiffness=1.3, front_damping=0.5, rear_damping=2.0),
+]
+
+
+@pytest.mark.parametrize("case", range(len(HIDDEN_CARS)))
+def test_identification_of_a_hidden_car_from_20_min_with_5_percent_noise(case):
+    truth = HIDDEN_CARS[case]
+    hidden = scale_suspension(BAJA, **truth)
+    log = synthetic_log(hidden, road="D", duration=1200.0, noise=0.05, seed=100 + case)
+    fit = identify_suspension(log, 10.0, "D")
+    assert isinstance(fit, SuspensionFit)
+    assert tuple(fit.scales) == SCALE_NAMES == tuple(fit.intervals)
+    for name, value in truth.items():
+        assert abs(fit.scales[name] / value - 1) < 0.05, name
+        low, high = fit.intervals[name]
+        assert low <= value <= high, name
+    assert fit.params.front_suspension_stiffness == pytest.approx(
+        BAJA.front_suspension_stiffness * fit.scales["front_stiffness"]
+    )
+
+
+def test_identification_on_a_speed_channel_and_fewer_channels():
+    hidden = scale_suspension(BAJA, 0.8, 1.25, 1.3, 0.75)
+    log = synthetic_log(hidden, road="E", duration=1200.0, seed=7)
+    channels = {"body_az": "body", "fl_az": "front_left", "rl_az": "rear_left"}
+    fit = identify_suspension(log, "speed", "E", channels=channels)
+    for name, value in zip(SCALE_NAMES, (0.8, 1.25, 1.3, 0.75), strict=True):
+        low, high = fit.intervals[name]
+        assert low <= value <= high, name
+
+
+def test_a_run_that_does_not_converge_says_so_and_returns_nothing():
+    log = synthetic_log(scale_suspension(BAJA, 1.5, 0.7, 0.8, 1.3), duration=300.0, seed=2)
+    with pytest.raises(ConvergenceError, match=r"did not converge after \d+ evaluations \(max_nfev=2\)"):
+        identify_suspension(log, 10.0, "D", max_nfev=2)
+
+
+def test_a_car_outside_the_search_range_is_refused_not_half_fitted():
+    log = synthetic_log(scale_suspension(BAJA, 1.0, 1.0, 30.0, 1.0), duration=300.0, seed=2)
+    with pytest.raises(ConvergenceError, match=r"ran into the search limit \(x10 or /10\) on .*no car in the range"):
+        identify_suspension(log, 10.0, "D")
+
+
+def test_fewer_channels_give_wider_intervals_that_still_cover_the_truth():
+    log = synthetic_log(duration=300.0, seed=2)
+    seat_only = identify_suspension(log, 10.0, "D", channels={"seat_az": "seat"})
+    all_six = identify_suspension(log, 10.0, "D")
+    for name in SCALE_NAMES:
+        width = np.log(np.divide(*seat_only.intervals[name][::-1]))
+        assert width > np.log(np.divide(*all_six.intervals[name][::-1])), name
+        assert seat_only.intervals[name][0] <= 1.0 <= seat_only.intervals[name][1], name
+
+
+def test_identify_errors_name_the_argument():
+    log = synthetic_log(duration=300.0, seed=2)
+    with pytest.raises(ValueError, match="channels: no channel 'x_az'"):
+        identify_suspension(log, 10.0, "D", channels={"x_az": "body"})
+    with pytest.raises(ValueError, match="road_class"):
+        identify_suspension(log, 10.0, "Z")
+    with pytest.raises(ValueError, match="speed names no channel"):
+        identify_suspension(log, "gps", "D")
+    with pytest.raises(ValueError, match="segment"):
+        identify_suspension(log, 10.0, "D", segment=200.0)
+
+
+# ----------------------------------------------------------------- optimise_setup
+
+
+def test_the_fast_ride_model_is_spectral_response():
+    model = _RideModel("C", [5.0, 12.0], BAJA, 500)
+    seat, travel, tire, sag = model.metrics(np.ones(4))
+    for k, speed in enumerate([5.0, 12.0]):
+        reference = spectral_response("C", speed, curve="Wk", points=8000)
+        assert seat[k] == pytest.approx(reference.weighted_acceleration_rms[0], rel=1e-4)
+        assert np.allclose(travel[k], reference.suspension_travel_rms, rtol=1e-4)
+        assert np.allclose(tire[k], reference.tire_load_rms / static_wheel_loads(), rtol=1e-4)
+    assert np.allclose(sag, static_sag(BAJA))
+
+
+def test_static_sag_carries_the_sprung_weight():
+    for car in (BAJA, scale_suspension(BAJA, 2.0, 0.5)):
+        springs = np.r_[[car.front_suspension_stiffness] * 2, [car.rear_suspension_stiffness] * 2]
+        sprung_weight = (car.seat_mass + car.body_mass) * 9.80665
+        assert np.sum(springs * static_sag(car)) == pytest.approx(sprung_weight, rel=1e-9)
+
+
+@pytest.fixture(scope="module")
+def setup():
+    return optimise_setup(BAJA, "C", [5.0, 10.0, 15.0])
+
+
+def test_the_optimum_is_better_than_the_baseline_and_meets_every_limit(setup):
+    limits = setup.limits
+    assert setup.seat_aw < setup.baseline["seat_aw"]
+    assert setup.sag <= limits["sag"] * (1 + 1e-6)
+    assert setup.travel_3sigma <= limits["stroke"] * (1 + 1e-6)
+    assert setup.tire_load_ratio <= limits["tire_load"] * (1 + 1e-6)
+    assert set(setup.scales) == set(SCALE_NAMES)
+    low, high = limits["scales"]
+    assert all(low * 0.999 <= v <= high * 1.001 for v in setup.scales.values())
+    assert setup.binding  # the softest springs the sag allows: a limit binds
+    model = _RideModel("C", [5.0, 10.0, 15.0], BAJA, 500)
+    seat = model.metrics(np.array([setup.scales[n] for n in SCALE_NAMES]))[0]
+    assert setup.seat_aw == pytest.approx(np.sqrt(np.mean(seat**2)), rel=1e-9)
+
+
+def test_no_feasible_neighbour_improves_on_the_optimum(setup):
+    model = _RideModel("C", [5.0, 10.0, 15.0], BAJA, 500)
+    x = np.log([setup.scales[n] for n in SCALE_NAMES])
+    rng = np.random.default_rng(0)
+    for _ in range(30):
+        seat, travel, tire, sag = model.metrics(np.exp(x + rng.normal(0, 0.03, 4)))
+        feasible = sag.max() <= 0.06 and 3 * travel.max() <= 0.05 and tire.max() <= 1 / 3
+        if feasible:
+            assert np.sqrt(np.mean(seat**2)) >= setup.seat_aw * (1 - 1e-3)
+
+
+def test_the_pareto_front_trades_comfort_for_road_holding(setup):
+    seat, tire = setup.pareto_seat_aw, setup.pareto_tire_load
+    assert seat.size >= 4 and np.all(np.diff(tire) > 0)
+    assert np.all(np.diff(seat) < 0)  # a tighter tire-load bound costs comfort
+    assert seat[-1] == pytest.approx(setup.seat_aw, rel=1e-6)
+
+
+def test_the_chosen_point_is_confirmed_in_the_time_domain_within_2_percent(setup):
+    assert setup.time_domain_difference < 0.02
+    assert np.allclose(setup.time_domain_seat_aw, setup.seat_aw_per_speed, rtol=0.02)
+
+
+def test_limits_that_no_setup_meets_name_the_binding_limit():
+    with pytest.raises(ValueError, match=r"limits\['sag'\]"):
+        optimise_setup(BAJA, "C", [10.0], limits={"sag": 0.005}, confirm=False)
+    with pytest.raises(ValueError, match=r"limits\['tire_load'\]"):
+        optimise_setup(BAJA, "E", [15.0], limits={"tire_load": 0.2}, confirm=False)
+
+
+def test_optimise_setup_errors_name_the_argument():
+    with pytest.raises(ValueError, match="objective"):
+        optimise_setup(BAJA, "C", [10.0], objective="lap_time")
+    with pytest.raises(ValueError, match="limits: unknown key 'travel'"):
+        optimise_setup(BAJA, "C", [10.0], limits={"travel": 0.1})
+    with pytest.raises(ValueError, match="speeds"):
+        optimise_setup(BAJA, "C", [-1.0])
+    with pytest.raises(ValueError, match=r"limits\['stroke'\]"):
+        optimise_setup(BAJA, "C", [10.0], limits={"stroke": -0.1})
+
+
+def test_the_road_holding_objective_gives_the_other_end_of_the_front():
+    best = optimise_setup(BAJA, "C", [10.0], objective="tire_load", confirm=False)
+    comfort = optimise_setup(BAJA, "C", [10.0], confirm=False)
+    assert best.tire_load_ratio <= comfort.tire_load_ratio
+    assert best.tire_load_ratio == pytest.approx(comfort.pareto_tire_load[0], rel=1e-3)
+
+
+def test_log_validates_its_fields():
+    with pytest.raises(ValueError, match=r"channels\['x'\]"):
+        Log(np.arange(10.0), 1.0, {"x": np.zeros(3)})
+    with pytest.raises(ValueError, match="fs"):
+        Log(np.arange(10.0), 0.0, {})
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(KeyError, match="no channel 'y'"):
+            Log(np.arange(10.0), 1.0, {"x": np.zeros(10)}).channel("y")
