@@ -23,6 +23,7 @@ from . import (  # noqa: F401  (bajanb.<module> is always that module)
     explorer,
     fullcar,
     integration,
+    measured,
     modal,
     paper,
     plots,
@@ -57,6 +58,17 @@ from .fullcar import (
     tire_forces,
 )
 from .integration import newmark, newmark_recurrence, newmark_textbook
+from .measured import (
+    Log,
+    RoughnessFit,
+    SuspensionFit,
+    classify_profile,
+    estimate_roughness,
+    identify_suspension,
+    optimise_setup,
+    read_log,
+    ride_report,
+)
 from .modal import Modes, free_vibration, modal_analysis
 from .road import (
     CLASS_BOUNDS,
@@ -133,4 +145,13 @@ __all__ = [
     "tire_forces",
     "temporal_psd",
     "wheel_inputs",
+    "Log",
+    "RoughnessFit",
+    "SuspensionFit",
+    "classify_profile",
+    "estimate_roughness",
+    "identify_suspension",
+    "optimise_setup",
+    "read_log",
+    "ride_report",
 ]

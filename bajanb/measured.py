@@ -448,7 +448,7 @@ def ride_report(log, seat="seat_az", exposure_hours=8.0):
     >>> log = Log(t, 500.0, {"seat_az": np.sqrt(2) * np.sin(2 * np.pi * 6.3 * t)})
     >>> report = ride_report(log, exposure_hours=1.0)
     >>> round(report.a_w, 2), report.comfort
-    (1.05, ('fairly uncomfortable', 'uncomfortable'))
+    (1.05, ('uncomfortable',))
     """
     if not isinstance(log, Log):
         raise TypeError(f"log must be a Log, got {type(log).__name__}")
@@ -1133,7 +1133,8 @@ def identify_suspension(
     f, cross = scipy.signal.csd(
         signals[:, None, :], signals[None, :, :], fs=log.fs, nperseg=samples, detrend="constant"
     )  # (P, P, F): the Welch cross-spectral matrix of the channels
-    cross = np.conj(np.moveaxis(cross, -1, 0))  # scipy gives E[conj(Y_i) Y_j]; the model E[Y_i conj(Y_j)]
+    # scipy gives E[conj(Y_i) Y_j]; the model is E[Y_i conj(Y_j)]
+    cross = np.conj(np.moveaxis(cross, -1, 0))
     auto = np.real(np.diagonal(cross, axis1=1, axis2=2))  # (F, P)
     spectra = {n: (f, auto[:, p]) for p, n in enumerate(names_list)}
     index, count = _log_bins(f, low, high, bins_per_decade)
@@ -1141,7 +1142,8 @@ def identify_suspension(
     fi, ii = f[inside], index[inside]
     unit_input = _unit_input(fi, speed, params) * gd0
     floors = np.array([_noise_floor(f, auto[:, p], log.fs, 1.5 * high) for p in range(len(dofs))])
-    pairs = [(i, j) for i in range(len(dofs)) for j in range(i + 1, len(dofs))] if cross_spectra else []
+    pairs = [(i, j) for i in range(len(dofs)) for j in range(i + 1, len(dofs))]
+    pairs = pairs if cross_spectra else []
     number = _bin_means(np.ones(fi.size), ii, count)[1]
     keep = number > 0
 

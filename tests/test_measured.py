@@ -280,13 +280,15 @@ def test_identification_on_a_speed_channel_and_fewer_channels():
 
 def test_a_run_that_does_not_converge_says_so_and_returns_nothing():
     log = synthetic_log(scale_suspension(BAJA, 1.5, 0.7, 0.8, 1.3), duration=300.0, seed=2)
-    with pytest.raises(ConvergenceError, match=r"did not converge after \d+ evaluations \(max_nfev=2\)"):
+    message = r"did not converge after \d+ evaluations \(max_nfev=2\)"
+    with pytest.raises(ConvergenceError, match=message):
         identify_suspension(log, 10.0, "D", max_nfev=2)
 
 
 def test_a_car_outside_the_search_range_is_refused_not_half_fitted():
     log = synthetic_log(scale_suspension(BAJA, 1.0, 1.0, 30.0, 1.0), duration=300.0, seed=2)
-    with pytest.raises(ConvergenceError, match=r"ran into the search limit \(x10 or /10\) on .*no car in the range"):
+    message = r"ran into the search limit \(x10 or /10\) on .*no car in the range"
+    with pytest.raises(ConvergenceError, match=message):
         identify_suspension(log, 10.0, "D")
 
 
