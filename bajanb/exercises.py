@@ -141,3 +141,16 @@ def check(key: str, value) -> bool:
 # --- notebook 12 ---
 
 # --- notebook 13 ---
+
+
+@answer(
+    "13.1",
+    rtol=0.03,
+    hint="estimate_roughness(..., 'front_left', params=fit.params): the identified car",
+)
+def _example_roughness_from_the_front_left_upright():
+    from .measured import estimate_roughness, example_log, identify_suspension
+
+    log = example_log()
+    car = identify_suspension(log, "speed", "D").params
+    return estimate_roughness(log.channels["fl_az"], log.fs, 10.0, "front_left", params=car).gd_n0

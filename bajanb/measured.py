@@ -461,7 +461,11 @@ def ride_report(log, seat="seat_az", exposure_hours=8.0):
     if not (math.isfinite(exposure_hours) and exposure_hours > 0):
         raise ValueError(f"exposure_hours must be finite and > 0 h, got {exposure_hours!r}")
     signal = log.channels[seat] - np.mean(log.channels[seat])
-    a_w_signal = weight(signal, log.fs, "Wk")
+    with warnings.catch_warnings():
+        # scipy flags the interpolated design at low logger rates; weight() meets its own
+        # 0.5 % tolerance on |W(f)| (bajanb.comfort.weighting_filter), so the flag is noise here
+        warnings.filterwarnings("ignore", message="Badly conditioned filter coefficients")
+        a_w_signal = weight(signal, log.fs, "Wk")
     a_w = rms(a_w_signal)
     dose = vdv(a_w_signal, log.fs)
     exposure = exposure_hours * 3600.0
@@ -814,13 +818,23 @@ def synthetic_log(
     return Log(np.arange(steps) / fs, float(fs), out, "synthetic")
 
 
-def write_example_log(path, duration=1200.0, fs=100.0, seed=13):
-    """Write notebook 13's example: 20 min of a hidden car on class D at 36 km/h, 5 % noise.
+def example_log(duration=1200.0, fs=100.0, seed=13):
+    """Notebook 13's logged run: 20 min of a hidden car on class D at 36 km/h, 5 % noise.
 
-    Returns the path.
+    Six vertical accelerations (:data:`LOG_CHANNELS`, m/s^2) and the speed (m/s), from
+    :func:`synthetic_log` of Table 2's car with its suspension scaled by hidden factors.
+
+    Returns
+    -------
+    Log
     """
     car = scale_suspension(BAJA, **_EXAMPLE_SCALES)
-    write_log(synthetic_log(car, duration=duration, fs=fs, seed=seed), path)
+    return synthetic_log(car, EXAMPLE_ROAD, EXAMPLE_SPEED, duration, fs, seed=seed)
+
+
+def write_example_log(path, duration=1200.0, fs=100.0, seed=13):
+    """Write :func:`example_log` as CSV (:func:`write_log`) and return the path."""
+    write_log(example_log(duration, fs, seed), path)
     return path
 
 
@@ -1379,6 +1393,7 @@ def optimise_setup(
     pareto_points=6,
     confirm=True,
     confirm_duration=300.0,
+    confirm_dt=2e-3,
     points=500,
 ):
     """Choose the four suspension scales for comfort (or road holding) under limits.
@@ -1409,7 +1424,11 @@ def optimise_setup(
     confirm : bool, optional
         Run the time-domain check.
     confirm_duration : float, optional
-        s of Newmark per speed for the check.
+        s of Newmark per speed for the check (300 s: the seat a_w of one road record
+        scatters by about 3 % at 60 s to 120 s, about 1 % at 300 s).
+    confirm_dt : float, optional
+        Newmark time step of the check, s (2 ms changes the seat a_w by about 0.02 %
+        against 1 ms).
     points : int, optional
         Log-spaced frequencies per speed of the model.
 
@@ -1535,7 +1554,9 @@ def optimise_setup(
     car = scale_suspension(params, **scales)
     time_aw = difference = None
     if confirm:
-        time_aw = np.array([seat_aw_time_domain(car, road, v, confirm_duration) for v in speeds])
+        time_aw = np.array(
+            [seat_aw_time_domain(car, road, v, confirm_duration, confirm_dt) for v in speeds]
+        )
         difference = float(np.abs(time_aw / seat - 1).max())
     order = np.argsort(front_tire)
     return SetupResult(

@@ -245,6 +245,22 @@ def bench_sum_of_cosines(quick):
     ]
 
 
+def bench_optimise_setup(quick):
+    from bajanb.measured import optimise_setup
+
+    speeds = [10.0] if quick else [5.0, 10.0, 15.0]
+    repeats = 1 if quick else 3
+    result = optimise_setup(bajanb.BAJA, "C", speeds)
+    elapsed = median_time(lambda: optimise_setup(bajanb.BAJA, "C", speeds), repeats)
+    return [
+        (
+            f"optimise_setup, class C, {len(speeds)} speed(s), Pareto front and time-domain check",
+            elapsed,
+            f"target <= 10 s; time domain within {100 * result.time_domain_difference:.1f} %",
+        )
+    ]
+
+
 def machine():
     cpu = platform.processor() or platform.machine()
     try:
@@ -274,6 +290,7 @@ def main(argv=None):
         bench_wheelhop,
         bench_endurance,
         bench_notebooks,
+        bench_optimise_setup,
     )
     for bench in benches:
         rows += bench(args.quick)
