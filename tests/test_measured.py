@@ -1,5 +1,6 @@
 """From a logged run to the road class, the car's parameters and a setup (bajanb.measured)."""
 
+import dataclasses
 import warnings
 
 import numpy as np
@@ -11,6 +12,7 @@ from bajanb.design import scale_suspension
 from bajanb.measured import (
     LOG_CHANNELS,
     SCALE_NAMES,
+    TIRE_NAMES,
     Log,
     RoughnessFit,
     SuspensionFit,
@@ -131,6 +133,13 @@ def test_uneven_sampling_above_1_percent_is_an_error(tmp_path):
     t, seat, fl = lines[100].split(",")
     lines[100] = f"{float(t) + 0.002:.6f},{seat},{fl}"
     with pytest.raises(ValueError, match=r"line 101, column 1 \('t'\): the time step .* % off"):
+        read_log(write(tmp_path, "\n".join(lines)))
+
+
+def test_a_row_with_a_missing_field_names_the_line(tmp_path):
+    lines = sine_csv()
+    lines[7] = "0.060000,0.3"
+    with pytest.raises(ValueError, match=r"log.csv, line 8: 2 fields, the header has 3"):
         read_log(write(tmp_path, "\n".join(lines)))
 
 
@@ -276,6 +285,37 @@ def test_identification_on_a_speed_channel_and_fewer_channels():
     for name, value in zip(SCALE_NAMES, (0.8, 1.25, 1.3, 0.75), strict=True):
         low, high = fit.intervals[name]
         assert low <= value <= high, name
+
+
+def test_identification_with_the_tire_stiffness_too():
+    hidden = dataclasses.replace(
+        scale_suspension(BAJA, 1.4, 0.7, 0.8, 1.5),
+        front_tire_stiffness=1.15 * BAJA.front_tire_stiffness,
+        rear_tire_stiffness=0.9 * BAJA.rear_tire_stiffness,
+    )
+    log = synthetic_log(hidden, road="D", duration=1200.0, seed=1)
+    fit = identify_suspension(log, 10.0, "D", tire=True)
+    truth = dict(zip(SCALE_NAMES + TIRE_NAMES, (1.4, 0.7, 0.8, 1.5, 1.15, 0.9), strict=True))
+    assert set(fit.scales) == set(truth)
+    for name, value in truth.items():
+        assert abs(fit.scales[name] / value - 1) < 0.05, name
+    assert fit.params.rear_tire_stiffness == pytest.approx(
+        BAJA.rear_tire_stiffness * fit.scales["rear_tire_stiffness"]
+    )
+
+
+def test_auto_spectra_alone_identify_less_precisely():
+    hidden = scale_suspension(BAJA, **HIDDEN_CARS[0])
+    log = synthetic_log(hidden, road="D", duration=1200.0, seed=100)
+    auto = identify_suspension(log, 10.0, "D", cross_spectra=False)
+    both = identify_suspension(log, 10.0, "D")
+    for name, value in HIDDEN_CARS[0].items():
+        assert abs(auto.scales[name] / value - 1) < 0.10, name
+    widths = [
+        np.log(f.intervals["front_stiffness"][1] / f.intervals["front_stiffness"][0])
+        for f in (auto, both)
+    ]
+    assert widths[0] > widths[1]  # the cross-spectra carry information of their own
 
 
 def test_a_run_that_does_not_converge_says_so_and_returns_nothing():
