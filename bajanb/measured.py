@@ -1441,6 +1441,9 @@ def optimise_setup(
     ValueError
         When no setup within the scale range meets the limits; the message names
         the limit that binds.
+    bajanb.ConvergenceError
+        When SLSQP does not converge to the comfort or the road-holding optimum. A
+        Pareto point whose solve fails is left out of the front.
 
     Examples
     --------
@@ -1525,8 +1528,15 @@ def optimise_setup(
     x_holding = best_holding.x[:4]
     comfort_best = solve(comfort, x_feasible)
     x_comfort = comfort_best.x
-    if margins(x_comfort).min() < -1e-6:
-        x_comfort = x_feasible
+    for name, solution, x in (
+        ("comfort", comfort_best, x_comfort),
+        ("road-holding", best_holding, x_holding),
+    ):
+        if not solution.success or margins(x).min() < -1e-6:
+            raise ConvergenceError(
+                f"optimise_setup: the {name} optimum did not converge ({solution.message}); "
+                "no setup is returned"
+            )
     # Pareto front: epsilon constraint on the tire-load ratio
     top, bottom = holding(x_comfort), holding(x_holding)
     front_x, front_seat, front_tire = [x_comfort], [comfort(x_comfort)], [top]
