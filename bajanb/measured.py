@@ -1247,6 +1247,17 @@ def static_sag(params=BAJA, gravity=GRAVITY):
     From K z_s = -g m (as :func:`bajanb.fullcar.static_wheel_loads`), sag = -(body
     corner - wheel) at rest.
 
+    Parameters
+    ----------
+    params : FullCarParameters, optional
+    gravity : float, optional
+        m/s^2.
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        Static sag of the suspensions FR, FL, RL, RR in m (compression positive).
+
     Examples
     --------
     Front: (front tire load - wheel weight) / k2 (about 3.8 cm for Table 2's car):
@@ -1379,7 +1390,27 @@ def _check_limits(limits):
 
 
 def seat_aw_time_domain(params, road, speed, duration=300.0, dt=1e-3, seed=0):
-    """Seat Wk r.m.s. of :func:`bajanb.simulation.simulate` after the first 5 s, m/s^2."""
+    """Seat Wk r.m.s. of :func:`bajanb.simulation.simulate` after the first 5 s, m/s^2.
+
+    Parameters
+    ----------
+    params : FullCarParameters
+    road : str or float
+        Class or Gd(n0) in m^3.
+    speed : float
+        m/s.
+    duration : float, optional
+        s of Newmark, the first 5 s (start from rest) left out.
+    dt : float, optional
+        Time step, s.
+    seed : int, optional
+        Road seed.
+
+    Returns
+    -------
+    float
+        a_w of the seat (ISO 2631-1 Wk, 6.1), m/s^2.
+    """
     run = simulate(road, speed=speed, duration=duration, dt=dt, params=params, seed=seed)
     return rms(weight(run.a[:, 0], 1 / dt, "Wk")[run.t >= 5.0])
 
