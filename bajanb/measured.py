@@ -1425,7 +1425,7 @@ def optimise_setup(
     confirm=True,
     confirm_duration=300.0,
     confirm_dt=2e-3,
-    points=500,
+    points=300,
 ):
     """Choose the four suspension scales for comfort (or road holding) under limits.
 
@@ -1461,7 +1461,9 @@ def optimise_setup(
         Newmark time step of the check, s (2 ms changes the seat a_w by about 0.02 %
         against 1 ms).
     points : int, optional
-        Log-spaced frequencies per speed of the model.
+        Log-spaced frequencies per speed of the model (300 keeps the seat a_w, travel
+        and tire-load r.m.s. within 1e-4 of :func:`bajanb.spectral.spectral_response`
+        at 8000 points, for scales 0.25 to 4).
 
     Returns
     -------

@@ -358,7 +358,7 @@ def test_identify_errors_name_the_argument():
 
 
 def test_the_fast_ride_model_is_spectral_response():
-    model = _RideModel("C", [5.0, 12.0], BAJA, 500)
+    model = _RideModel("C", [5.0, 12.0], BAJA, 300)
     seat, travel, tire, sag = model.metrics(np.ones(4))
     for k, speed in enumerate([5.0, 12.0]):
         reference = spectral_response("C", speed, curve="Wk", points=8000)
@@ -390,13 +390,13 @@ def test_the_optimum_is_better_than_the_baseline_and_meets_every_limit(setup):
     low, high = limits["scales"]
     assert all(low * 0.999 <= v <= high * 1.001 for v in setup.scales.values())
     assert setup.binding  # the softest springs the sag allows: a limit binds
-    model = _RideModel("C", [5.0, 10.0, 15.0], BAJA, 500)
+    model = _RideModel("C", [5.0, 10.0, 15.0], BAJA, 300)
     seat = model.metrics(np.array([setup.scales[n] for n in SCALE_NAMES]))[0]
     assert setup.seat_aw == pytest.approx(np.sqrt(np.mean(seat**2)), rel=1e-9)
 
 
 def test_no_feasible_neighbour_improves_on_the_optimum(setup):
-    model = _RideModel("C", [5.0, 10.0, 15.0], BAJA, 500)
+    model = _RideModel("C", [5.0, 10.0, 15.0], BAJA, 300)
     x = np.log([setup.scales[n] for n in SCALE_NAMES])
     rng = np.random.default_rng(0)
     for _ in range(30):
