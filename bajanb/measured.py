@@ -680,6 +680,16 @@ def classify_profile(height, dx, band=ISO_BAND, segment_length=None, bins_per_de
     -------
     RoughnessFit
 
+    Notes
+    -----
+    On 1 km at dx = 5 cm made like :func:`bajanb.road.road_profile` (cosines of fixed
+    amplitude, random phase: :func:`synthetic_profile`), every class A to H with w in
+    {1.8, 2.0, 2.2} is classified exactly, Gd(n0) within 1.5 % and w within 0.01
+    (tests/test_measured.py). A Gaussian profile (random amplitudes too) of the same length
+    scatters more: over 30 such records Gd(n0) had a standard deviation of 6 % (largest
+    error 16 %) and w of 0.023 (largest 0.07); the few Welch frequencies below 0.1
+    cycles/m set that limit, and a longer record lowers it.
+
     Examples
     --------
     >>> fit = classify_profile(synthetic_profile("E", 1000.0, 0.05, waviness=2.2, seed=3), 0.05)
@@ -1101,8 +1111,19 @@ def identify_suspension(
     Raises
     ------
     bajanb.ConvergenceError
-        When the least squares stops without converging, or the channels do not
-        determine the scales (a singular Jacobian); nothing half-fitted is returned.
+        When the least squares stops without converging, a scale runs into the search
+        limit (x10 or /10), or the channels do not determine the scales (a singular
+        Jacobian); nothing half-fitted is returned.
+
+    Notes
+    -----
+    What the default six channels give (:func:`synthetic_log`: 16 random hidden cars
+    with scales 0.5 to 2, class D, 10 m/s, 20 min, 5 % noise): largest error 4.5 % on the
+    front stiffness (r.m.s. 1.5 %), at most 1.2 % on the other three scales; the 95 %
+    intervals covered the truth in 62 of the 64 cases. The front spring is the least
+    determined: near the body modes the front damper's force is larger than the
+    spring's. Fewer channels give wider intervals; the auto-spectra alone (without
+    `cross_spectra`) about twice the error.
 
     Examples
     --------
