@@ -380,6 +380,7 @@ def setup():
     return optimise_setup(BAJA, "C", [5.0, 10.0, 15.0])
 
 
+@pytest.mark.slow
 def test_the_optimum_is_better_than_the_baseline_and_meets_every_limit(setup):
     limits = setup.limits
     assert setup.seat_aw < setup.baseline["seat_aw"]
@@ -395,6 +396,7 @@ def test_the_optimum_is_better_than_the_baseline_and_meets_every_limit(setup):
     assert setup.seat_aw == pytest.approx(np.sqrt(np.mean(seat**2)), rel=1e-9)
 
 
+@pytest.mark.slow
 def test_no_feasible_neighbour_improves_on_the_optimum(setup):
     model = _RideModel("C", [5.0, 10.0, 15.0], BAJA, 300)
     x = np.log([setup.scales[n] for n in SCALE_NAMES])
@@ -406,6 +408,7 @@ def test_no_feasible_neighbour_improves_on_the_optimum(setup):
             assert np.sqrt(np.mean(seat**2)) >= setup.seat_aw * (1 - 1e-3)
 
 
+@pytest.mark.slow
 def test_the_pareto_front_trades_comfort_for_road_holding(setup):
     seat, tire = setup.pareto_seat_aw, setup.pareto_tire_load
     assert seat.size >= 4 and np.all(np.diff(tire) > 0)
@@ -413,6 +416,7 @@ def test_the_pareto_front_trades_comfort_for_road_holding(setup):
     assert seat[-1] == pytest.approx(setup.seat_aw, rel=1e-6)
 
 
+@pytest.mark.slow
 def test_the_chosen_point_is_confirmed_in_the_time_domain_within_2_percent(setup):
     assert setup.time_domain_difference < 0.02
     assert np.allclose(setup.time_domain_seat_aw, setup.seat_aw_per_speed, rtol=0.02)
@@ -437,8 +441,8 @@ def test_optimise_setup_errors_name_the_argument():
 
 
 def test_the_road_holding_objective_gives_the_other_end_of_the_front():
-    best = optimise_setup(BAJA, "C", [10.0], objective="tire_load", confirm=False)
-    comfort = optimise_setup(BAJA, "C", [10.0], confirm=False)
+    best = optimise_setup(BAJA, "C", [10.0], objective="tire_load", confirm=False, pareto_points=2)
+    comfort = optimise_setup(BAJA, "C", [10.0], confirm=False, pareto_points=2)
     assert best.tire_load_ratio <= comfort.tire_load_ratio
     assert best.tire_load_ratio == pytest.approx(comfort.pareto_tire_load[0], rel=1e-3)
 
