@@ -24,6 +24,7 @@ from . import (  # noqa: F401  (bajanb.<module> is always that module)
     explorer,
     fullcar,
     integration,
+    measured,
     modal,
     paper,
     plots,
@@ -62,6 +63,17 @@ from .fullcar import (
     tire_forces,
 )
 from .integration import newmark, newmark_recurrence, newmark_textbook
+from .measured import (
+    Log,
+    RoughnessFit,
+    SuspensionFit,
+    classify_profile,
+    estimate_roughness,
+    identify_suspension,
+    optimise_setup,
+    read_log,
+    ride_report,
+)
 from .modal import DampedModes, Modes, damped_modes, free_vibration, modal_analysis
 from .quartercar import BAJA_FRONT, BAJA_REAR, QuarterCarParameters
 from .road import (
@@ -146,4 +158,13 @@ __all__ = [
     "tire_forces",
     "temporal_psd",
     "wheel_inputs",
+    "Log",
+    "RoughnessFit",
+    "SuspensionFit",
+    "classify_profile",
+    "estimate_roughness",
+    "identify_suspension",
+    "optimise_setup",
+    "read_log",
+    "ride_report",
 ]
