@@ -57,9 +57,9 @@ from .fullcar import (
     BAJA,
     GRAVITY,
     FullCarParameters,
-    _links,
     matrices,
     static_wheel_loads,
+    suspension_rows,
     tire_damping,
     tire_stiffness,
 )
@@ -1293,7 +1293,7 @@ def static_sag(params=BAJA, gravity=GRAVITY):
     weights = np.zeros(8)
     weights[[0, 1, 4, 5, 6, 7]] = -np.diag(M)[[0, 1, 4, 5, 6, 7]] * gravity
     rest = np.linalg.solve(K, weights)
-    return -(_links(params)[0][1:] @ rest)
+    return -(suspension_rows(params) @ rest)
 
 
 def _quadratic(T, S):
@@ -1322,7 +1322,7 @@ class _RideModel:
         car = scale_suspension(self.params, *scales)
         self.evaluations += 1
         H_all = receptance(self.f, car)
-        rows = _links(car)[0][1:]
+        rows = suspension_rows(car)
         kt, ct = tire_stiffness(car), tire_damping(car)
         static = static_wheel_loads(car)
         seat, travel, tire = [], [], []
