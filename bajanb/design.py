@@ -7,6 +7,18 @@ settings costs about a second. The three classic ride metrics:
 * suspension travel: the largest r.m.s. suspension deflection of the four corners, m;
 * road holding: the largest ratio of dynamic tire-load r.m.s. to static wheel load
   (above about 1/3, a Gaussian tire load goes negative more than 0.1 % of the time).
+
+A design must also be buildable. :class:`DesignLimits` states three constraints, each
+read as a dimensionless margin (>= 0 when met, :func:`constraint_margins`):
+
+* static sag: the suspension compression at rest (:func:`static_sag`) within the stroke;
+* travel: the suspension deflection at ``sigmas`` r.m.s. within the stroke
+  (:func:`travel_at_sigmas`);
+* tire load: the dynamic tire load at ``sigmas`` r.m.s. below the static load
+  (:func:`tire_load_at_sigmas`; at 3 sigma a Gaussian tire lifts 0.13 % of the time).
+
+:func:`constrained_optimum` minimises the seat's a_w over the stiffness and damping
+scales subject to the three, with ``scipy.optimize``.
 """
 
 from __future__ import annotations
@@ -15,8 +27,9 @@ import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.optimize
 
-from .fullcar import BAJA, static_wheel_loads
+from .fullcar import BAJA, GRAVITY, matrices, static_wheel_loads, suspension_travel
 from .spectral import spectral_response
 
 
@@ -122,3 +135,320 @@ def sweep(road_class, speed, stiffness_scales, damping_scales, params=BAJA, axle
             for name in names:
                 out[name][i, j] = getattr(metrics, name)
     return out
+
+
+@dataclass(frozen=True)
+class DesignLimits:
+    """What a buildable suspension must meet (see the module docstring).
+
+    Attributes
+    ----------
+    static_sag : float
+        Largest static suspension compression allowed, m (the stroke available at rest).
+    travel : float
+        Stroke either way from the ride height, m (the +-100 mm of a Baja suspension).
+    sigmas : float
+        How many r.m.s. of the Gaussian response the travel and the tire load must
+        cover, dimensionless (3: exceeded 0.13 % of the time on one side).
+    """
+
+    static_sag: float = 0.10
+    travel: float = 0.10
+    sigmas: float = 3.0
+
+    def __post_init__(self):
+        for name in ("static_sag", "travel", "sigmas"):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and np.isfinite(value) and value > 0):
+                raise ValueError(f"{name} must be finite and > 0, got {value!r}")
+
+
+LIMITS = DesignLimits()
+"""The course's limits: 100 mm of sag and of stroke, responses at 3 sigma."""
+
+
+def static_sag(params=BAJA, gravity=GRAVITY):
+    """Static compression of each suspension spring under the car's weight, in m.
+
+    Solves the static equilibrium K z_s = -g m (:func:`bajanb.fullcar.static_wheel_loads`)
+    and reads the suspension deflection of each corner. Since nothing but its suspension
+    and its tire act on a wheel, it equals the hand formula
+    (F_static - m_wheel g) / k_suspension per corner.
+
+    Parameters
+    ----------
+    params : FullCarParameters, optional
+        The car (default Table 2's).
+    gravity : float, optional
+        Gravitational acceleration in m/s^2.
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        Compression at rest in m (> 0), FR, FL, RL, RR.
+
+    Examples
+    --------
+    Table 2's front springs carry (638.1 - 9.72 g) N on 14420 N/m:
+
+    >>> sag = static_sag()
+    >>> hand = (static_wheel_loads()[0] - 9.72 * GRAVITY) / 14420.0
+    >>> bool(np.isclose(sag[0], hand, rtol=1e-12)), round(1000 * float(sag[0]), 1)
+    (True, 37.6)
+    """
+    M, _, K = matrices(params)
+    weights = np.zeros(8)
+    weights[[0, 1, 4, 5, 6, 7]] = -np.diag(M)[[0, 1, 4, 5, 6, 7]] * gravity
+    rest = np.linalg.solve(K, weights)
+    return -suspension_travel(params, rest[None, :])[0]
+
+
+def travel_at_sigmas(road_class, speed, params=BAJA, sigmas=3.0):
+    """Suspension deflection exceeded with Gaussian probability Phi(-sigmas), in m.
+
+    Parameters
+    ----------
+    road_class : str or float
+        Class "A".."H" or Gd(n0) in m^3.
+    speed : float
+        Vehicle speed in m/s.
+    params : FullCarParameters, optional
+    sigmas : float, optional
+        Multiple of the r.m.s. (:attr:`SpectralResponse.suspension_travel_rms`).
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        ``sigmas`` times the r.m.s. deflection, m, FR, FL, RL, RR.
+
+    Examples
+    --------
+    >>> r = spectral_response("D", 10.0)
+    >>> bool(np.allclose(travel_at_sigmas("D", 10.0), 3 * r.suspension_travel_rms))
+    True
+    """
+    return sigmas * spectral_response(road_class, speed, params).suspension_travel_rms
+
+
+def tire_load_at_sigmas(road_class, speed, params=BAJA, sigmas=3.0):
+    """Dynamic tire load at ``sigmas`` r.m.s. over the static load, per tire.
+
+    Above 1 the tire would pull (lift off) more often than Phi(-sigmas); see
+    :func:`bajanb.spectral.lift_off_probability`.
+
+    Parameters
+    ----------
+    road_class : str or float
+        Class "A".."H" or Gd(n0) in m^3.
+    speed : float
+        Vehicle speed in m/s.
+    params : FullCarParameters, optional
+    sigmas : float, optional
+        Multiple of the r.m.s. dynamic tire load.
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        sigmas sigma_F / F_static, dimensionless, FR, FL, RL, RR.
+
+    Examples
+    --------
+    Below 1 exactly when the lift-off probability is below Phi(-3) = 0.13 %:
+
+    >>> from bajanb.spectral import lift_off_probability
+    >>> ratio, p = tire_load_at_sigmas("D", 10.0), lift_off_probability("D", 10.0)
+    >>> bool(np.all((ratio < 1) == (p < 0.00135)))
+    True
+    """
+    sigma = spectral_response(road_class, speed, params).tire_load_rms
+    return sigmas * sigma / static_wheel_loads(params)
+
+
+@dataclass(frozen=True)
+class Margins:
+    """Dimensionless constraint margins, 1 - value / limit: >= 0 when met.
+
+    Attributes
+    ----------
+    static_sag : float
+        1 - largest static sag / limit.
+    travel : float
+        1 - largest travel at sigmas / stroke.
+    tire_load : float
+        1 - largest dynamic tire load at sigmas / static load.
+    """
+
+    static_sag: float
+    travel: float
+    tire_load: float
+
+    @property
+    def feasible(self):
+        """True when all three margins are >= 0."""
+        return min(self.static_sag, self.travel, self.tire_load) >= 0
+
+
+def margins_from_metrics(metrics, sag, limits=LIMITS):
+    """Constraint margins from ride metrics and the static sag (scalars or grids).
+
+    Parameters
+    ----------
+    metrics : RideMetrics or dict of str to ndarray
+        ``suspension_travel_rms`` (m) and ``tire_load_ratio`` (dimensionless), as
+        :func:`ride_metrics` or :func:`sweep` return them.
+    sag : float or ndarray
+        Largest static sag of the four corners, m, broadcast against the metrics.
+    limits : DesignLimits, optional
+
+    Returns
+    -------
+    Margins
+        Fields are floats or ndarrays of the metrics' shape.
+    """
+    get = metrics.get if isinstance(metrics, dict) else lambda name: getattr(metrics, name)
+    travel = np.asarray(get("suspension_travel_rms"))
+    ratio = np.asarray(get("tire_load_ratio"))
+    sag = np.broadcast_to(np.asarray(sag, dtype=float), travel.shape)
+
+    def out(value):
+        return float(value) if np.ndim(value) == 0 else value
+
+    return Margins(
+        out(1 - sag / limits.static_sag),
+        out(1 - limits.sigmas * travel / limits.travel),
+        out(1 - limits.sigmas * ratio),
+    )
+
+
+def constraint_margins(road_class, speed, params=BAJA, limits=LIMITS):
+    """The three constraint margins of one car on one road.
+
+    Parameters
+    ----------
+    road_class : str or float
+        Class "A".."H" or Gd(n0) in m^3.
+    speed : float
+        Vehicle speed in m/s.
+    params : FullCarParameters, optional
+    limits : DesignLimits, optional
+
+    Returns
+    -------
+    Margins
+        Each 1 - value / limit (>= 0 when met).
+
+    Examples
+    --------
+    Table 2's car on class D at 36 km/h sits well within its stroke but its tires
+    would lift more than 0.13 % of the time:
+
+    >>> m = constraint_margins("D", 10.0)
+    >>> m.static_sag > 0, m.travel > 0, m.tire_load < 0, m.feasible
+    (True, True, True, False)
+    """
+    return margins_from_metrics(
+        ride_metrics(road_class, speed, params), static_sag(params).max(), limits
+    )
+
+
+@dataclass(frozen=True)
+class DesignOptimum:
+    """The constrained optimum of :func:`constrained_optimum`.
+
+    Attributes
+    ----------
+    stiffness_scale, damping_scale : float
+        Factors on Table 2's k2..k5 and c2..c5, dimensionless.
+    metrics : RideMetrics
+        The three ride metrics there.
+    margins : Margins
+        The constraint margins there.
+    evaluations : int
+        Frequency-domain evaluations spent.
+    """
+
+    stiffness_scale: float
+    damping_scale: float
+    metrics: RideMetrics
+    margins: Margins
+    evaluations: int
+
+
+def constrained_optimum(
+    road_class, speed, params=BAJA, limits=LIMITS, start=(1.0, 1.0), bounds=(0.25, 4.0)
+):
+    """Most comfortable suspension (least seat a_w) that meets the three constraints.
+
+    Minimises the seat's Wk-weighted r.m.s. over the stiffness scale k and damping
+    scale c of both axles (:func:`scale_suspension`), in log2 of the scales, subject
+    to :func:`constraint_margins` >= 0, with ``scipy.optimize.minimize`` (SLSQP).
+
+    Parameters
+    ----------
+    road_class : str or float
+        Class "A".."H" or Gd(n0) in m^3.
+    speed : float
+        Vehicle speed in m/s.
+    params : FullCarParameters, optional
+        The car whose suspension is scaled.
+    limits : DesignLimits, optional
+    start : (float, float), optional
+        Starting stiffness and damping scales (e.g. the best feasible point of a sweep).
+    bounds : (float, float), optional
+        Smallest and largest scale allowed, for both.
+
+    Returns
+    -------
+    DesignOptimum
+
+    Raises
+    ------
+    ValueError
+        If `bounds` or `start` are not positive and ordered, or if no feasible point was found.
+
+    Examples
+    --------
+    >>> best = constrained_optimum("D", 10.0, start=(0.5, 0.5))
+    >>> bool(best.margins.feasible), bool(best.metrics.seat_weighted_rms < 1.36)
+    (True, True)
+    """
+    low, high = bounds
+    if not (0 < low < high and np.isfinite(high)):
+        raise ValueError(f"bounds must be 0 < low < high, got {bounds!r}")
+    if not all(low <= value <= high for value in start):
+        raise ValueError(f"start must lie within bounds {bounds!r}, got {start!r}")
+    cache = {}
+
+    def evaluate(x):
+        key = tuple(np.round(x, 12))
+        if key not in cache:
+            k, c = 2.0 ** np.asarray(x)
+            car = scale_suspension(params, k, k, c, c)
+            metrics = ride_metrics(road_class, speed, car)
+            margins = margins_from_metrics(metrics, static_sag(car).max(), limits)
+            cache[key] = (metrics, margins)
+        return cache[key]
+
+    def objective(x):
+        return evaluate(x)[0].seat_weighted_rms
+
+    def margins(x):
+        m = evaluate(x)[1]
+        return np.array([m.static_sag, m.travel, m.tire_load]) - 1e-6  # land just inside
+
+    result = scipy.optimize.minimize(
+        objective,
+        np.log2(start),
+        method="SLSQP",
+        bounds=[(np.log2(low), np.log2(high))] * 2,
+        constraints=[{"type": "ineq", "fun": margins}],
+        options={"ftol": 1e-9, "maxiter": 200},
+    )
+    # keep the best point evaluated that meets all three (SLSQP's last iterate, as a rule)
+    feasible = [(m.seat_weighted_rms, x) for x, (m, g) in cache.items() if g.feasible]
+    if not feasible:
+        raise ValueError(f"no feasible suspension found from start {start!r} ({result.message})")
+    _, x = min(feasible)
+    metrics, margins_at = evaluate(np.array(x))
+    k, c = 2.0 ** np.array(x)
+    return DesignOptimum(float(k), float(c), metrics, margins_at, len(cache))
