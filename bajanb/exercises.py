@@ -116,6 +116,23 @@ def check(key: str, value) -> bool:
 # The answers, one block per notebook, in course order.
 # Keep each block under its own header so that notebooks can add answers independently.
 
+# --- notebook 00 ---
+
+
+@answer("00.1", rtol=1e-3, hint="add the six masses (two of each wheel) and multiply by g")
+def _car_weight():
+    from .fullcar import static_wheel_loads
+
+    return float(static_wheel_loads().sum())  # N; the tires carry the whole weight
+
+
+@answer("00.2", rtol=1e-3, hint="the rear wheels pass a point one wheelbase later: T = l / v")
+def _rear_delay_ms():
+    from .fullcar import BAJA
+
+    return 1000.0 * BAJA.wheelbase / (36.0 / 3.6)  # ms
+
+
 # --- notebook 01 ---
 
 # --- notebook 02 ---
