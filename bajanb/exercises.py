@@ -151,6 +151,24 @@ def _rear_delay_ms():
 
 # --- notebook 09 ---
 
+
+@answer("09.1", rtol=0.01, hint="constrained_optimum with limits=DesignLimits(0.08, 0.08)")
+def _short_stroke_seat_aw():
+    from .design import DesignLimits, constrained_optimum
+
+    limits = DesignLimits(static_sag=0.08, travel=0.08)
+    return constrained_optimum("D", 10.0, limits=limits, start=(0.5, 0.3)).metrics.seat_weighted_rms
+
+
+@answer("09.2", rtol=1e-6, hint="the argmin of the seat a_w over the damping scales")
+def _best_damping_at_half_stiffness():
+    from .design import sweep
+
+    scales = np.geomspace(0.25, 4.0, 13)
+    seat = sweep("D", 10.0, [0.5], scales)["seat_weighted_rms"][0]
+    return float(scales[np.argmin(seat)])
+
+
 # --- notebook 10 ---
 
 # --- notebook 11 ---
