@@ -149,6 +149,26 @@ def _rear_delay_ms():
 
 # --- notebook 08 ---
 
+
+@answer("08.1", rtol=0.0, atol=0.6, hint="bisect on bb.acceleration_rms('B', v, curve='Wk')[0]")
+def _class_b_comfort_edge_kmh():
+    import scipy.optimize
+
+    from .spectral import acceleration_rms
+
+    def excess(speed_kmh):
+        return acceleration_rms("B", speed_kmh / 3.6, curve="Wk")[0] - 0.315
+
+    return scipy.optimize.brentq(excess, 5.0, 100.0, xtol=1e-3)  # km/h
+
+
+@answer("08.2", rtol=0.05, hint="0.8 m times the pitch acceleration, weighted by Wd, r.m.s.")
+def _head_fore_aft_aw():
+    from .spectral import spectral_response
+
+    return 0.8 * spectral_response("C", 10.0, curve="Wd").weighted_acceleration_rms[2]  # m/s^2
+
+
 # --- notebook 09 ---
 
 
