@@ -191,6 +191,33 @@ def _best_damping_at_half_stiffness():
 
 # --- notebook 10 ---
 
+
+@answer(
+    "10.1",
+    rtol=0.0,
+    atol=0.5,
+    hint="the first whole km/h where lift_off_probability exceeds 1e-3",
+)
+def _class_c_lift_off_speed_kmh():
+    from .spectral import lift_off_probability
+
+    speeds = np.arange(36, 101)
+    share = np.array([lift_off_probability("C", s / 3.6).max() for s in speeds])
+    return float(speeds[np.argmax(share > 1e-3)])  # km/h
+
+
+@answer("10.2", rtol=0.0, atol=1.0, hint="np.mean(run.tire_force[run.t >= 2] == 0), in %")
+def _airborne_share_with_tire_damping_percent():
+    import dataclasses
+
+    from .fullcar import BAJA
+    from .simulation import simulate
+
+    damped = dataclasses.replace(BAJA, front_tire_damping=1500.0, rear_tire_damping=1500.0)
+    run = simulate("E", 10.0, 20.0, 1e-3, params=damped, seed=0, tire_contact="unilateral")
+    return 100.0 * float(np.mean(run.tire_force[run.t >= 2.0] == 0))  # %
+
+
 # --- notebook 11 ---
 
 # --- notebook 12 ---
