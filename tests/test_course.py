@@ -72,6 +72,13 @@ def test_every_notebook_reference_points_to_a_notebook():
     assert found > 0
 
 
+def test_every_notebook_link_points_to_a_notebook():
+    names = {path.name for path in NOTEBOOKS}
+    for where, text in _texts():
+        for target in re.findall(r"\]\((?:notebooks/)?(\d\d-[\w-]+\.ipynb)\)", text):
+            assert target in names, f"{where}: link to {target}, which does not exist"
+
+
 def test_the_reference_pattern_reads_lists():
     text = "notebooks 05 and 10, notebook 07's, notebooks 01, 03 and 04"
     numbers = [n for m in REFERENCE.finditer(text) for n in re.findall(r"\d\d", m.group(1))]
