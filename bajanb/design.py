@@ -21,20 +21,44 @@ from .spectral import spectral_response
 
 
 def scale_suspension(
-    params=BAJA, front_stiffness=1.0, rear_stiffness=1.0, front_damping=1.0, rear_damping=1.0
+    params=BAJA,
+    front_stiffness=1.0,
+    rear_stiffness=1.0,
+    front_damping=1.0,
+    rear_damping=1.0,
+    seat_stiffness=1.0,
 ):
     """Table 2's car with its suspension stiffness (k2..k5) and damping (c2..c5) scaled.
+
+    Parameters
+    ----------
+    params : FullCarParameters, optional
+        The car to scale (Table 2's by default).
+    front_stiffness, rear_stiffness : float, optional
+        Factors on k2 = k3 (front) and k4 = k5 (rear), dimensionless, > 0.
+    front_damping, rear_damping : float, optional
+        Factors on c2 = c3 (front) and c4 = c5 (rear), dimensionless, > 0.
+    seat_stiffness : float, optional
+        Factor on the seat cushion stiffness k1, dimensionless, > 0.
+
+    Returns
+    -------
+    FullCarParameters
+        The scaled car; every other parameter is `params`'s.
 
     Examples
     --------
     >>> scale_suspension(front_damping=2.0).front_suspension_damping
     3041.46
+    >>> scale_suspension(seat_stiffness=0.5).seat_stiffness
+    7500.0
     """
     scales = dict(
         front_stiffness=front_stiffness,
         rear_stiffness=rear_stiffness,
         front_damping=front_damping,
         rear_damping=rear_damping,
+        seat_stiffness=seat_stiffness,
     )
     for name, value in scales.items():
         if not np.isfinite(value) or value <= 0:
@@ -45,6 +69,7 @@ def scale_suspension(
         rear_suspension_stiffness=params.rear_suspension_stiffness * rear_stiffness,
         front_suspension_damping=params.front_suspension_damping * front_damping,
         rear_suspension_damping=params.rear_suspension_damping * rear_damping,
+        seat_stiffness=params.seat_stiffness * seat_stiffness,
     )
 
 

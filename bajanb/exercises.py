@@ -130,6 +130,25 @@ def check(key: str, value) -> bool:
 
 # --- notebook 07 ---
 
+
+@answer("07.1", rtol=0.0, atol=0.2, hint="sweep damping_scale 0.5, 1, ..., 4 (seat_response)")
+def _best_damping():
+    from .explorer import seat_response
+
+    scales = np.arange(1, 9) * 0.5
+    a_w = [seat_response("H", 36.0, damping_scale=s).seat_weighted_rms for s in scales]
+    return float(scales[int(np.argmin(a_w))])
+
+
+@answer("07.2", rtol=1e-6, hint="a linear model: one ISO class is 4 times the road PSD")
+def _class_ratio():
+    from .explorer import seat_response
+
+    best = _best_damping()
+    high = seat_response("H", 36.0, damping_scale=best).seat_weighted_rms
+    return high / seat_response("C", 36.0, damping_scale=best).seat_weighted_rms
+
+
 # --- notebook 08 ---
 
 # --- notebook 09 ---

@@ -1,25 +1,48 @@
-"""The interactive explorer's model: one pure function per slider update.
+"""The interactive explorer of notebook 07: pure functions, one live figure, one widget.
 
-:func:`seat_response` does all the computing (pytest tests it, a benchmark times
-it); :func:`show_seat_response` draws it and prints the readout, and is what
-``ipywidgets.interact`` calls in notebook 07.
+Three layers, each testable alone:
+
+* :func:`seat_response` does all the computing for one setting of the sliders
+  (pytest tests it, a benchmark times it); :func:`compare` and :func:`readout` put a
+  setting next to Table 2's car on the same road; :func:`minmax_decimate` and
+  :func:`mode_sensitivity` are the small numerical helpers behind the picture and the
+  notebook's "which slider moves which mode".
+* :class:`Explorer` keeps one matplotlib figure alive and updates its artists: Table 2's
+  car in grey behind the current setting, a fixed PSD frequency axis, y-limits that stay
+  put while only the car changes, min/max-decimated traces. While only the car changes
+  it redraws just the two coloured lines over a cached background (blitting).
+* :meth:`Explorer.widget` wires ipywidgets sliders to it. A slider move only records the
+  latest values; one background thread renders, always the newest request, so a drag
+  never queues stale frames (the last value wins, intermediate values may be skipped).
 """
 
 from __future__ import annotations
 
+import functools
+import io
+import threading
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.signal
 
+from .comfort import weighting_response
 from .design import scale_suspension
-from .fullcar import BAJA, FullCarParameters
+from .fullcar import BAJA, DOF_NAMES, FullCarParameters, matrices
+from .modal import modal_analysis
 from .simulation import simulate
+from .spectral import lift_off_probability
+
+SLIDERS = ("stiffness_scale", "rear_stiffness_scale", "damping_scale", "seat_stiffness_scale")
+"""The car's sliders (dimensionless factors on Table 2's values), see :func:`car`."""
+
+PSD_BAND = (0.5, 50.0)
+"""The explorer's fixed PSD frequency axis in Hz (body, seat and wheel-hop modes)."""
 
 
 @dataclass(frozen=True)
 class SeatResponse:
-    """Seat acceleration for one setting of the explorer's sliders.
+    """Seat acceleration and ride readouts for one setting of the explorer's sliders.
 
     Attributes
     ----------
@@ -34,6 +57,13 @@ class SeatResponse:
     seat_rms, body_rms, wheel_rms : float
         RMS accelerations of the seat, the body and the front-left wheel after
         the settling time, m/s^2.
+    seat_weighted_rms : float
+        Seat a_w, ISO 2631-1 Wk-weighted r.m.s. (Eq. 1 of clause 6.1), m/s^2: the
+        Welch PSD weighted by |Wk(f)|^2 and integrated (Parseval).
+    lift_off : ndarray, shape (4,)
+        Share of time (0 to 1) each tire FR, FL, RL, RR would pull, P(F_tire < 0) for
+        the Gaussian road (:func:`bajanb.spectral.lift_off_probability`, frequency
+        domain: a statistic of the road class and speed, not of this one record).
     params : FullCarParameters
         The car after scaling.
     speed : float
@@ -47,18 +77,33 @@ class SeatResponse:
     seat_rms: float
     body_rms: float
     wheel_rms: float
+    seat_weighted_rms: float
+    lift_off: np.ndarray
     params: FullCarParameters
     speed: float
 
 
-def scaled_suspension(params=BAJA, stiffness_scale=1.0, damping_scale=1.0):
-    """Table 2's car with front and rear suspension stiffness and damping scaled alike.
+def car(
+    stiffness_scale=1.0,
+    damping_scale=1.0,
+    rear_stiffness_scale=1.0,
+    seat_stiffness_scale=1.0,
+    params=BAJA,
+):
+    """The car a setting of the sliders stands for (via :func:`bajanb.design.scale_suspension`).
 
     Parameters
     ----------
+    stiffness_scale : float, optional
+        Factor on all four suspension springs k2..k5, dimensionless, > 0.
+    damping_scale : float, optional
+        Factor on all four suspension dampers c2..c5, dimensionless, > 0.
+    rear_stiffness_scale : float, optional
+        Extra factor on the rear springs k4, k5 alone (front/rear balance), > 0.
+    seat_stiffness_scale : float, optional
+        Factor on the seat cushion stiffness k1, > 0.
     params : FullCarParameters, optional
-    stiffness_scale, damping_scale : float, optional
-        Factors on k2..k5 and on c2..c5 (dimensionless, > 0).
+        The car before scaling (Table 2's by default).
 
     Returns
     -------
@@ -66,13 +111,27 @@ def scaled_suspension(params=BAJA, stiffness_scale=1.0, damping_scale=1.0):
 
     Examples
     --------
-    >>> scaled_suspension(stiffness_scale=2.0).front_suspension_stiffness
-    28840.0
+    >>> c = car(stiffness_scale=2.0, rear_stiffness_scale=0.5)
+    >>> c.front_suspension_stiffness / BAJA.front_suspension_stiffness
+    2.0
+    >>> c.rear_suspension_stiffness == BAJA.rear_suspension_stiffness
+    True
     """
-    for name, value in (("stiffness_scale", stiffness_scale), ("damping_scale", damping_scale)):
+    for name, value in (
+        ("stiffness_scale", stiffness_scale),
+        ("damping_scale", damping_scale),
+        ("rear_stiffness_scale", rear_stiffness_scale),
+    ):
         if not np.isfinite(value) or value <= 0:
             raise ValueError(f"{name} must be finite and > 0, got {value!r}")
-    return scale_suspension(params, stiffness_scale, stiffness_scale, damping_scale, damping_scale)
+    return scale_suspension(
+        params,
+        front_stiffness=stiffness_scale,
+        rear_stiffness=stiffness_scale * rear_stiffness_scale,
+        front_damping=damping_scale,
+        rear_damping=damping_scale,
+        seat_stiffness=seat_stiffness_scale,
+    )
 
 
 def seat_response(
@@ -80,12 +139,14 @@ def seat_response(
     speed_kmh=36.0,
     stiffness_scale=1.0,
     damping_scale=1.0,
+    rear_stiffness_scale=1.0,
+    seat_stiffness_scale=1.0,
     duration=20.0,
     dt=1e-3,
     seed=0,
     settle=2.0,
 ):
-    """Simulate the car and summarise the seat's acceleration.
+    """Simulate the car and summarise the seat's acceleration (one slider update).
 
     Parameters
     ----------
@@ -93,8 +154,8 @@ def seat_response(
         ISO 8608 class "A".."H" or Gd(n0) in m^3.
     speed_kmh : float, optional
         Vehicle speed in km/h.
-    stiffness_scale, damping_scale : float, optional
-        Factors on the suspension stiffness k2..k5 and damping c2..c5.
+    stiffness_scale, damping_scale, rear_stiffness_scale, seat_stiffness_scale : float
+        The car's sliders, see :func:`car` (dimensionless, > 0).
     duration : float, optional
         Simulated time in s.
     dt : float, optional
@@ -114,60 +175,418 @@ def seat_response(
     A rougher road class is 4 times the PSD, so twice the RMS (a linear model):
 
     >>> c, d = seat_response("C"), seat_response("D")
-    >>> round(d.seat_rms / c.seat_rms, 6)
-    2.0
+    >>> round(d.seat_rms / c.seat_rms, 6), round(d.seat_weighted_rms / c.seat_weighted_rms, 6)
+    (2.0, 2.0)
     """
     speed_kmh = float(speed_kmh)
     if not np.isfinite(speed_kmh) or speed_kmh <= 0:
         raise ValueError(f"speed_kmh must be finite and > 0, got {speed_kmh!r}")
     if not 0 <= settle < duration:
         raise ValueError(f"settle must be in [0, duration), got {settle!r}")
-    params = scaled_suspension(BAJA, stiffness_scale, damping_scale)
+    params = car(stiffness_scale, damping_scale, rear_stiffness_scale, seat_stiffness_scale)
     speed = speed_kmh / 3.6
     result = simulate(road_class, speed, duration, dt, params, seed)
     steady = result.t >= settle
     a = result.a[steady]
     f, psd = scipy.signal.welch(a[:, 0], fs=1.0 / dt, nperseg=min(4096, a.shape[0]))
+    weighted = np.sqrt(np.sum(np.abs(weighting_response(f, "Wk")) ** 2 * psd) * (f[1] - f[0]))
     rms = np.sqrt(np.mean(a**2, axis=0))
     return SeatResponse(
-        result.t, result.a[:, 0], f, psd, float(rms[0]), float(rms[1]), float(rms[5]), params, speed
+        result.t,
+        result.a[:, 0],
+        f,
+        psd,
+        float(rms[0]),
+        float(rms[1]),
+        float(rms[5]),
+        float(weighted),
+        lift_off_probability(road_class, speed, params),
+        params,
+        speed,
     )
 
 
-def readout(response):
-    """One line of text with the RMS values of a :class:`SeatResponse`."""
-    return (
-        f"RMS acceleration: seat {response.seat_rms:.3f} m/s^2, body {response.body_rms:.3f} "
-        f"m/s^2, front-left wheel {response.wheel_rms:.3f} m/s^2 "
-        f"(wheel/seat {response.wheel_rms / response.seat_rms:.2f})"
-    )
+@functools.lru_cache(maxsize=32)
+def baseline_response(road_class="H", speed_kmh=36.0):
+    """:func:`seat_response` of Table 2's car, cached per road class and speed."""
+    return seat_response(road_class, speed_kmh)
 
 
-def show_seat_response(road_class="H", speed_kmh=36.0, stiffness_scale=1.0, damping_scale=1.0):
-    """Plot seat acceleration against time and its PSD, and print the RMS readout.
+READOUT_ROWS = (
+    ("seat a_w (Wk)", "m/s^2", lambda r: r.seat_weighted_rms),
+    ("body RMS", "m/s^2", lambda r: r.body_rms),
+    ("front-left wheel RMS", "m/s^2", lambda r: r.wheel_rms),
+    ("tire would pull, worst tire", "% of time", lambda r: 100 * float(np.max(r.lift_off))),
+)
+"""Rows of the readout: label, unit, and how to read the value off a SeatResponse."""
 
-    The function behind notebook 07's sliders (needs matplotlib). It returns
-    nothing, so ``interact`` shows only the figure and the readout.
+
+def compare(current, baseline):
+    """The readout's numbers: each row of :data:`READOUT_ROWS` for both cars.
+
+    Parameters
+    ----------
+    current, baseline : SeatResponse
+        The current setting and Table 2's car on the same road.
+
+    Returns
+    -------
+    list of (str, str, float, float)
+        Label, unit, baseline value, current value. The lift-off row is the Gaussian
+        share of time in % (frequency domain), the others come from the simulated record.
     """
-    import matplotlib.pyplot as plt
+    return [(label, unit, get(baseline), get(current)) for label, unit, get in READOUT_ROWS]
 
-    response = seat_response(road_class, speed_kmh, stiffness_scale, damping_scale)
-    fig, (ax_time, ax_psd) = plt.subplots(1, 2, figsize=(11, 3.6))
-    ax_time.plot(response.t, response.seat_acceleration, lw=0.6)
-    ax_time.set(
-        xlabel="t (s)",
-        ylabel="seat acceleration (m/s$^2$)",
-        title=f"class {road_class}, {speed_kmh:g} km/h",
+
+def _change(base, now):
+    return f"{100 * (now / base - 1):+.1f} %" if base else "n/a"
+
+
+def readout(current, baseline=None):
+    """Readout text: the current values against Table 2's car, one row per quantity.
+
+    Parameters
+    ----------
+    current : SeatResponse
+        The current setting.
+    baseline : SeatResponse, optional
+        Table 2's car on the same road; by default the current one compares with itself.
+
+    Returns
+    -------
+    str
+        One line per row of :data:`READOUT_ROWS`: label, Table 2 value, current value,
+        relative change.
+
+    Examples
+    --------
+    One road class rougher doubles every RMS of the linear car:
+
+    >>> print(readout(seat_response("D"), seat_response("C")).splitlines()[1])
+    seat a_w (Wk)                   0.6852     1.37  +100.0 %  m/s^2
+    """
+    baseline = current if baseline is None else baseline
+    lines = [f"{'':28s}  {'Table 2':>8s}  {'yours':>8s}  {'change':>8s}"]
+    for label, unit, base, now in compare(current, baseline):
+        lines.append(f"{label:28s}  {base:8.4g}  {now:8.4g}  {_change(base, now):>8s}  {unit}")
+    return "\n".join(lines)
+
+
+def readout_html(current, baseline, setting=""):
+    """The readout as an HTML table (the widget's), classes ``baseline`` and ``current``."""
+    rows = "".join(
+        f"<tr><td>{label}</td><td class='baseline'>{base:.4g}</td>"
+        f"<td class='current'>{now:.4g}</td><td>{_change(base, now)}</td><td>{unit}</td></tr>"
+        for label, unit, base, now in compare(current, baseline)
     )
-    ax_psd.loglog(response.f[1:], response.psd[1:])
-    ax_psd.set(
-        xlabel="f (Hz)",
-        ylabel="PSD ((m/s$^2$)$^2$/Hz)",
-        xlim=(0.2, 100),
-        title=f"k x {stiffness_scale:g}, c x {damping_scale:g}",
+    return (
+        f"<table class='bajanb-readout' data-setting='{setting}'>"
+        "<tr><th></th><th>Table 2 car</th><th>your setting</th><th>change</th><th></th></tr>"
+        f"{rows}</table><small>tire share: Gaussian P(F<sub>tire</sub> &lt; 0), frequency "
+        "domain (bajanb.lift_off_probability); the rest from the simulated 20 s record "
+        "after 2 s.</small>"
     )
-    ax_psd.set_ylim(response.psd.max() * 1e-6, response.psd.max() * 10)
-    ax_psd.grid(True, which="both", lw=0.3)
-    fig.tight_layout()
-    plt.show()
-    print(readout(response))
+
+
+def minmax_decimate(x, y, bins):
+    """Keep each bin's lowest and highest sample: a trace that looks the same on screen.
+
+    With 20,000 samples on about 1,000 pixels, a plain ``y[::20]`` drops peaks; the
+    min/max envelope keeps every bin's extremes, in time order, so the drawn line
+    covers exactly the pixels the full trace would.
+
+    Parameters
+    ----------
+    x, y : array_like, shape (T,)
+        Abscissa (e.g. time in s) and values.
+    bins : int
+        Number of bins (about the pixel width of the axes), >= 1.
+
+    Returns
+    -------
+    x_out, y_out : ndarray, shape (2 * min(bins, T),) or shape (T,) if T <= 2 bins
+        Samples of the input (no new values), per bin its minimum and maximum in the
+        order they occur.
+
+    Examples
+    --------
+    >>> x = np.arange(10.0)
+    >>> y = np.array([0, 5, 1, 2, -3, 4, 0, 0, 9, 1.0])
+    >>> minmax_decimate(x, y, 2)[1].tolist()  # bins y[0:5] and y[5:10]
+    [5.0, -3.0, 0.0, 9.0]
+    """
+    x, y = np.asarray(x), np.asarray(y)
+    if x.shape != y.shape or x.ndim != 1:
+        raise ValueError(f"x and y must be 1-D of one shape, got {x.shape} and {y.shape}")
+    if isinstance(bins, bool) or not isinstance(bins, (int, np.integer)) or bins < 1:
+        raise ValueError(f"bins must be a whole number >= 1, got {bins!r}")
+    if x.size <= 2 * bins:
+        return x, y
+    edges = np.linspace(0, x.size, bins + 1).astype(int)
+    starts = edges[:-1]
+    lowest = np.minimum.reduceat(y, starts)
+    highest = np.maximum.reduceat(y, starts)
+    bin_of = np.repeat(np.arange(bins), np.diff(edges))
+    # the first sample of each bin equal to its extreme
+    first_low = np.flatnonzero(y == lowest[bin_of])
+    first_high = np.flatnonzero(y == highest[bin_of])
+    low_index = first_low[np.unique(bin_of[first_low], return_index=True)[1]]
+    high_index = first_high[np.unique(bin_of[first_high], return_index=True)[1]]
+    index = np.sort(np.stack([low_index, high_index], axis=1), axis=1).ravel()
+    return x[index], y[index]
+
+
+def mode_names(params=BAJA):
+    """Natural frequencies and, per mode, the DoF that holds most of its kinetic energy.
+
+    Returns
+    -------
+    frequencies : ndarray, shape (8,)
+        Undamped natural frequencies in Hz, ascending.
+    names : list of str
+        For each mode the DoF of Table 1 (``DOF_NAMES``) holding the largest share
+        m_i phi_i^2 of the mode's kinetic energy.
+
+    Examples
+    --------
+    >>> mode_names()[1][:4]
+    ['seat', 'body', 'pitch', 'roll']
+    """
+    M, _, K = matrices(params)
+    frequencies, shapes = modal_analysis(M, K)
+    energy = np.diag(M)[:, None] * shapes**2
+    return frequencies, [DOF_NAMES[i] for i in np.argmax(energy, axis=0)]
+
+
+def mode_sensitivity(factor=1.25, params=BAJA):
+    """How much each car slider moves each natural frequency.
+
+    Each slider of :data:`SLIDERS` in turn is set to `factor` (the others at 1), and
+    each mode of the scaled car is matched to the base car's mode it resembles most
+    (largest mass-weighted modal assurance criterion), so two modes that swap order
+    are not mistaken for each other. Damping does not enter the undamped modes (M, K).
+
+    Parameters
+    ----------
+    factor : float, optional
+        Slider value (dimensionless, > 0, not 1).
+    params : FullCarParameters, optional
+        The base car.
+
+    Returns
+    -------
+    ndarray, shape (len(SLIDERS), 8)
+        Frequency ratio (scaled / base) of each base mode, modes in ascending order of
+        the base car's frequencies (names from :func:`mode_names`).
+
+    Examples
+    --------
+    >>> ratio = mode_sensitivity()
+    >>> bool(np.all(ratio[SLIDERS.index("damping_scale")] == 1.0))
+    True
+    """
+    if not np.isfinite(factor) or factor <= 0 or factor == 1:
+        raise ValueError(f"factor must be finite, > 0 and not 1, got {factor!r}")
+    M, _, K = matrices(params)
+    base_f, base_shapes = modal_analysis(M, K)
+    ratios = []
+    for slider in SLIDERS:
+        moved = car(**{slider: factor}, params=params)
+        M2, _, K2 = matrices(moved)
+        f, shapes = modal_analysis(M2, K2)
+        overlap = (base_shapes.T @ M @ shapes) ** 2
+        norm = np.outer(
+            np.einsum("ij,ik,kj->j", base_shapes, M, base_shapes),
+            np.einsum("ij,ik,kj->j", shapes, M, shapes),
+        )
+        ratios.append(f[np.argmax(overlap / norm, axis=1)] / base_f)
+    return np.array(ratios)
+
+
+class Explorer:
+    """One live figure: Table 2's car in grey behind the current setting.
+
+    Left, the seat acceleration against time; right, its PSD on a fixed frequency axis
+    (:data:`PSD_BAND`). Both y-limits follow Table 2's car and change only with the road
+    class or the speed. Traces are min/max-decimated to the axes' pixel width.
+
+    Parameters
+    ----------
+    road_class : str or float, optional
+        Starting ISO 8608 class.
+    speed_kmh : float, optional
+        Starting speed in km/h.
+    figsize : (float, float), optional
+        Figure size in inches (at 100 dpi).
+
+    Examples
+    --------
+    >>> e = Explorer("C", 36.0)
+    >>> png = e.update("C", 36.0, stiffness_scale=0.5)
+    >>> png[:4] == b"\\x89PNG", e.current.params.front_suspension_stiffness
+    (True, 7210.0)
+    """
+
+    def __init__(self, road_class="H", speed_kmh=36.0, figsize=(10.0, 3.4)):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+
+        self.figure = Figure(figsize=figsize, dpi=100)
+        self.canvas = FigureCanvasAgg(self.figure)
+        self.ax_time, self.ax_psd = self.figure.subplots(1, 2)
+        self.figure.subplots_adjust(left=0.07, right=0.99, bottom=0.15, top=0.9, wspace=0.2)
+        grey, blue = dict(color="0.65", lw=0.9, zorder=1), dict(color="C0", lw=0.6, zorder=2)
+        self.base_lines = (
+            self.ax_time.plot([], [], **grey)[0],
+            self.ax_psd.plot([], [], **grey)[0],
+        )
+        self.lines = (self.ax_time.plot([], [], **blue)[0], self.ax_psd.plot([], [], **blue)[0])
+        self.ax_time.set(xlabel="t (s)", ylabel="seat acceleration (m/s$^2$)")
+        self.ax_psd.set(
+            xlabel="f (Hz)",
+            ylabel="PSD ((m/s$^2$)$^2$/Hz)",
+            xscale="log",
+            yscale="log",
+            xlim=PSD_BAND,
+            title="seat PSD",
+        )
+        self.ax_psd.grid(True, which="major", lw=0.3)
+        self.ax_psd.legend(
+            (self.base_lines[1], self.lines[1]), ("Table 2 car", "your setting"), loc="lower left"
+        )
+        self.road = None  # (road_class, speed_kmh) the background was drawn for
+        self.background = None
+        self.current = self.baseline = None
+        self.update(road_class, speed_kmh)
+
+    def _draw_background(self, road_class, speed_kmh):
+        base = self.baseline
+        bins = max(int(self.ax_time.bbox.width), 1)
+        self.base_lines[0].set_data(*minmax_decimate(base.t, base.seat_acceleration, bins))
+        band = (base.f >= PSD_BAND[0]) & (base.f <= PSD_BAND[1])
+        self.base_lines[1].set_data(base.f[band], base.psd[band])
+        peak = np.abs(base.seat_acceleration).max()
+        self.ax_time.set(xlim=(base.t[0], base.t[-1]), ylim=(-1.3 * peak, 1.3 * peak))
+        self.ax_time.set_title(f"class {road_class}, {speed_kmh:g} km/h (grey: Table 2 car)")
+        top = base.psd[band].max()
+        self.ax_psd.set_ylim(top * 1e-6, top * 30)
+        for line in self.lines:
+            line.set_visible(False)
+        self.canvas.draw()
+        self.background = self.canvas.copy_from_bbox(self.figure.bbox)
+        for line in self.lines:
+            line.set_visible(True)
+        self.road = (road_class, speed_kmh)
+
+    def update(
+        self,
+        road_class="H",
+        speed_kmh=36.0,
+        stiffness_scale=1.0,
+        damping_scale=1.0,
+        rear_stiffness_scale=1.0,
+        seat_stiffness_scale=1.0,
+    ):
+        """Compute one setting, update the figure's artists, render once.
+
+        Returns
+        -------
+        bytes
+            The figure as PNG. :attr:`current` and :attr:`baseline` hold the two
+            :class:`SeatResponse`.
+        """
+        current = seat_response(
+            road_class,
+            speed_kmh,
+            stiffness_scale,
+            damping_scale,
+            rear_stiffness_scale,
+            seat_stiffness_scale,
+        )
+        self.current, self.baseline = current, baseline_response(road_class, float(speed_kmh))
+        if self.road != (road_class, float(speed_kmh)):
+            self._draw_background(road_class, float(speed_kmh))
+        bins = max(int(self.ax_time.bbox.width), 1)
+        self.lines[0].set_data(*minmax_decimate(current.t, current.seat_acceleration, bins))
+        band = (current.f >= PSD_BAND[0]) & (current.f <= PSD_BAND[1])
+        self.lines[1].set_data(current.f[band], current.psd[band])
+        self.canvas.restore_region(self.background)
+        self.ax_time.draw_artist(self.lines[0])
+        self.ax_psd.draw_artist(self.lines[1])
+        return self.png()
+
+    def png(self):
+        """The canvas as it stands, PNG bytes (fast zlib level: the image is redrawn often)."""
+        from PIL import Image
+
+        rgba = np.asarray(self.canvas.buffer_rgba())
+        buffer = io.BytesIO()
+        Image.fromarray(np.ascontiguousarray(rgba[..., :3])).save(
+            buffer, format="png", compress_level=1
+        )
+        return buffer.getvalue()
+
+    def widget(self, road_classes="ABCDEFGH"):
+        """Sliders, the live image and the readout, as one ipywidgets box.
+
+        A slider move stores the newest values and wakes one render thread; a render
+        always takes the newest values, so a fast drag skips frames instead of queueing
+        them. Errors show in the readout.
+        """
+        import ipywidgets as w
+
+        road_class, speed_kmh = self.road
+        scale = dict(min=0.25, max=4.0, step=0.05, value=1.0, continuous_update=True)
+        sliders = dict(
+            road_class=w.SelectionSlider(
+                options=list(road_classes), value=road_class, description="road class"
+            ),
+            speed_kmh=w.FloatSlider(
+                value=speed_kmh, min=5.0, max=80.0, step=1.0, description="speed (km/h)"
+            ),
+            stiffness_scale=w.FloatSlider(description="k x (all)", **scale),
+            rear_stiffness_scale=w.FloatSlider(description="rear k x", **scale),
+            damping_scale=w.FloatSlider(description="c x (all)", **scale),
+            seat_stiffness_scale=w.FloatSlider(description="seat k1 x", **scale),
+        )
+        for slider in sliders.values():
+            slider.style.description_width = "110px"
+            slider.layout.width = "420px"
+        image = w.Image(value=self.png(), format="png")
+        text = w.HTML(value=readout_html(self.current, self.baseline, "start"))
+        pending = {}
+        wake = threading.Condition()
+
+        def request(_change=None):
+            with wake:
+                pending["values"] = {name: s.value for name, s in sliders.items()}
+                wake.notify()
+
+        def render_loop():
+            while True:
+                with wake:
+                    while "values" not in pending:
+                        wake.wait()
+                    values = pending.pop("values")
+                try:
+                    png = self.update(**values)
+                    setting = ",".join(f"{v}" for v in values.values())
+                    image.value = png
+                    text.value = readout_html(self.current, self.baseline, setting)
+                except Exception as error:  # show it: a silent render thread helps no one
+                    import html
+                    import traceback
+
+                    text.value = (
+                        "<pre class='bajanb-error'>"
+                        + html.escape("".join(traceback.format_exception(error)))
+                        + "</pre>"
+                    )
+
+        for slider in sliders.values():
+            slider.observe(request, names="value")
+        threading.Thread(target=render_loop, name="bajanb-explorer", daemon=True).start()
+        box = w.VBox([w.HBox([w.VBox(list(sliders.values())), text]), image])
+        box.add_class("bajanb-explorer")
+        box.sliders = sliders
+        return box

@@ -1,10 +1,28 @@
-"""The explorer's pure function (notebook 07's sliders call it)."""
+"""The explorer's pure functions and its live figure (notebook 07's sliders call them)."""
+
+import threading
+import time
 
 import numpy as np
 import pytest
 
-from bajanb import BAJA
-from bajanb.explorer import readout, scaled_suspension, seat_response
+from bajanb import BAJA, lift_off_probability, matrices, simulate
+from bajanb.comfort import rms, weight
+from bajanb.design import scale_suspension
+from bajanb.explorer import (
+    SLIDERS,
+    Explorer,
+    baseline_response,
+    car,
+    compare,
+    minmax_decimate,
+    mode_names,
+    mode_sensitivity,
+    readout,
+    readout_html,
+    seat_response,
+)
+from bajanb.modal import modal_analysis
 
 
 def test_seat_response_contents():
@@ -17,7 +35,25 @@ def test_seat_response_contents():
     # Parseval: the PSD integrates to the mean square (Welch, Hann window, minus the mean)
     df = r.f[1] - r.f[0]
     assert np.sum(r.psd) * df == pytest.approx(r.seat_rms**2, rel=0.05)
-    assert "seat 36.8" in readout(r) or "seat 36.9" in readout(r)
+    # the same run as simulate's, on Table 2's car
+    run = simulate("H", 10.0, 20.0, 1e-3, BAJA, 0)
+    assert np.array_equal(r.seat_acceleration, run.a[:, 0])
+    assert r.body_rms == pytest.approx(rms(run.a[steady, 1]))
+
+
+def test_weighted_rms_matches_the_time_domain_filter():
+    r = seat_response("E", 36.0, duration=60.0)
+    steady = r.t >= 2.0
+    time_domain = rms(weight(r.seat_acceleration, 1000.0, "Wk")[steady])
+    assert r.seat_weighted_rms == pytest.approx(time_domain, rel=0.03)
+    assert r.seat_weighted_rms < r.seat_rms  # Wk is below 1 around the 2 Hz seat peak
+
+
+def test_lift_off_is_the_gaussian_statistic_of_the_scaled_car():
+    r = seat_response("G", 36.0, stiffness_scale=1.5, seat_stiffness_scale=0.5)
+    expected = lift_off_probability("G", 10.0, car(1.5, seat_stiffness_scale=0.5))
+    np.testing.assert_allclose(r.lift_off, expected, rtol=1e-12)
+    assert r.lift_off.shape == (4,) and np.all((r.lift_off > 0) & (r.lift_off < 0.5))
 
 
 def test_sliders_act_as_physics_says():
@@ -27,23 +63,139 @@ def test_sliders_act_as_physics_says():
     soft = seat_response("E", 36.0, damping_scale=0.5)
     peak = (base.f > 1.5) & (base.f < 4)
     assert soft.psd[peak].max() > base.psd[peak].max()
-    assert seat_response("E", 36.0, stiffness_scale=2.0).seat_rms != base.seat_rms
+    # a softer cushion lowers the seat mode, so the seat's PSD peak moves down
+    soft_seat = seat_response("E", 36.0, seat_stiffness_scale=0.5)
+    assert soft_seat.f[peak][soft_seat.psd[peak].argmax()] < base.f[peak][base.psd[peak].argmax()]
+    for slider in SLIDERS:
+        moved = seat_response("E", 36.0, **{slider: 1.5})
+        assert moved.seat_weighted_rms != base.seat_weighted_rms, slider
 
 
-def test_scaled_suspension():
-    p = scaled_suspension(BAJA, 2.0, 0.5)
-    assert p.front_suspension_stiffness == 2 * BAJA.front_suspension_stiffness
-    assert p.rear_suspension_stiffness == 2 * BAJA.rear_suspension_stiffness
-    assert p.front_suspension_damping == 0.5 * BAJA.front_suspension_damping
-    assert p.rear_suspension_damping == 0.5 * BAJA.rear_suspension_damping
-    assert p.front_tire_stiffness == BAJA.front_tire_stiffness
+def test_car_uses_design_scale_suspension():
+    c = car(2.0, 0.5, rear_stiffness_scale=0.75, seat_stiffness_scale=1.5)
+    assert c == scale_suspension(BAJA, 2.0, 1.5, 0.5, 0.5, seat_stiffness=1.5)
+    assert c.front_suspension_stiffness == 2 * BAJA.front_suspension_stiffness
+    assert c.rear_suspension_stiffness == pytest.approx(1.5 * BAJA.rear_suspension_stiffness)
+    assert c.front_suspension_damping == c.rear_suspension_damping == 0.5 * 1520.73
+    assert c.seat_stiffness == 1.5 * BAJA.seat_stiffness
+    assert c.front_tire_stiffness == BAJA.front_tire_stiffness
+    assert car() == BAJA
+
+
+def test_readout_compares_with_table_2():
+    base, rougher = seat_response("C", 36.0), seat_response("D", 36.0)
+    rows = compare(rougher, base)
+    assert [row[0] for row in rows][:3] == ["seat a_w (Wk)", "body RMS", "front-left wheel RMS"]
+    for _, _, before, after in rows[:3]:
+        assert after == pytest.approx(2 * before, rel=1e-9)  # one class rougher: twice the RMS
+    assert rows[3][2] == pytest.approx(100 * lift_off_probability("C", 10.0).max())
+    text = readout(rougher, base)
+    assert text.count("+100.0 %") == 3 and len(text.splitlines()) == 5
+    assert "+0.0 %" in readout(base)
+    html = readout_html(rougher, base, "D,36")
+    assert html.count("class='baseline'") == html.count("class='current'") == 4
+
+
+def test_minmax_decimate_keeps_every_bins_extremes():
+    rng = np.random.default_rng(1)
+    t = np.arange(20000) * 1e-3
+    y = rng.standard_normal(20000)
+    x_out, y_out = minmax_decimate(t, y, 1000)
+    assert x_out.shape == y_out.shape == (2000,)
+    assert np.all(np.diff(x_out) >= 0)  # time order kept
+    index = np.rint(x_out / 1e-3).astype(int)
+    assert np.array_equal(y[index], y_out)  # only samples of the input
+    bins = y.reshape(1000, 20)
+    assert np.array_equal(np.sort(y_out.reshape(1000, 2), axis=1)[:, 0], bins.min(axis=1))
+    assert np.array_equal(np.sort(y_out.reshape(1000, 2), axis=1)[:, 1], bins.max(axis=1))
+    short = np.arange(5.0)
+    assert np.array_equal(minmax_decimate(short, short, 10)[1], short)
+    with pytest.raises(ValueError, match="bins"):
+        minmax_decimate(t, y, 0)
+    with pytest.raises(ValueError, match="x and y"):
+        minmax_decimate(t, y[:-1], 10)
+
+
+def test_mode_sensitivity():
+    frequencies, names = mode_names()
+    M, _, K = matrices()
+    assert np.allclose(frequencies, modal_analysis(M, K).frequencies)
+    assert sorted(names) == sorted(
+        ["seat", "body", "pitch", "roll", "front_right", "front_left", "rear_left", "rear_right"]
+    )
+    ratio = dict(zip(SLIDERS, mode_sensitivity(1.25), strict=True))
+    assert np.all(ratio["damping_scale"] == 1.0)
+    # stiffer springs raise every eigenvalue (K grows by a positive semi-definite term)
+    assert np.all(ratio["stiffness_scale"] > 1.0)
+    assert np.all(mode_sensitivity(0.8)[0] < 1.0)
+    wheel = {n: i for i, n in enumerate(names)}
+    for front in ("front_left", "front_right"):
+        assert ratio["rear_stiffness_scale"][wheel[front]] == pytest.approx(1.0, abs=1e-3)
+        assert ratio["seat_stiffness_scale"][wheel[front]] == pytest.approx(1.0, abs=1e-3)
+    # the seat on its cushion alone: f1 ~ sqrt(k1 / m1); 25 % stiffer moves it by up to sqrt(1.25)
+    assert 1.0 < ratio["seat_stiffness_scale"][wheel["seat"]] <= np.sqrt(1.25)
+    with pytest.raises(ValueError, match="factor"):
+        mode_sensitivity(1.0)
+
+
+def test_explorer_keeps_baseline_and_limits_while_the_car_changes():
+    e = Explorer("C", 36.0)
+    grey = [line.get_xydata().copy() for line in e.base_lines]
+    limits = (e.ax_time.get_ylim(), e.ax_psd.get_ylim(), e.ax_psd.get_xlim())
+    background = e.background
+    png = e.update("C", 36.0, stiffness_scale=0.5, seat_stiffness_scale=2.0)
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    assert e.background is background  # only the coloured lines were redrawn
+    for before, line in zip(grey, e.base_lines, strict=True):
+        assert np.array_equal(before, line.get_xydata())
+    assert (e.ax_time.get_ylim(), e.ax_psd.get_ylim(), e.ax_psd.get_xlim()) == limits
+    assert e.baseline is baseline_response("C", 36.0)
+    assert e.current.params.seat_stiffness == 2 * BAJA.seat_stiffness
+    assert len(e.lines[0].get_xdata()) <= 2 * e.ax_time.bbox.width  # decimated
+    assert e.ax_psd.get_xlim() == pytest.approx((0.5, 50.0))
+    e.update("D", 36.0, stiffness_scale=0.5)  # a new road: new baseline, new limits
+    assert e.background is not background
+    assert e.ax_time.get_ylim()[1] == pytest.approx(2 * limits[0][1], rel=1e-9)
+
+
+def test_widget_last_value_wins():
+    """A drag sends values faster than a render; only the newest is drawn."""
+    pytest.importorskip("ipywidgets")
+    e = Explorer("C", 36.0)
+    drawn, started = [], threading.Event()
+    original = e.update
+
+    def slow_update(**values):
+        started.set()
+        time.sleep(0.3)
+        drawn.append(values["speed_kmh"])
+        return original(**values)
+
+    e.update = slow_update
+    box = e.widget()
+    speed = box.sliders["speed_kmh"]
+    speed.value = 37.0
+    assert started.wait(10)
+    for value in (38.0, 39.0, 40.0, 41.0):  # while the first render is busy
+        speed.value = value
+    readout_widget = box.children[0].children[1]
+    deadline = time.monotonic() + 30
+    while "C,41.0," not in readout_widget.value and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert "C,41.0," in readout_widget.value
+    assert drawn == [37.0, 41.0]  # 38, 39 and 40 were skipped, not queued
+    assert e.current.speed == pytest.approx(41.0 / 3.6)
 
 
 def test_bad_input():
     with pytest.raises(ValueError, match="stiffness_scale"):
-        scaled_suspension(stiffness_scale=0.0)
+        car(stiffness_scale=0.0)
     with pytest.raises(ValueError, match="damping_scale"):
-        scaled_suspension(damping_scale=float("nan"))
+        car(damping_scale=float("nan"))
+    with pytest.raises(ValueError, match="rear_stiffness_scale"):
+        seat_response("H", 36.0, rear_stiffness_scale=-1.0)
+    with pytest.raises(ValueError, match="seat_stiffness"):
+        seat_response("H", 36.0, seat_stiffness_scale=0.0)
     with pytest.raises(ValueError, match="speed_kmh"):
         seat_response("H", -5.0)
     with pytest.raises(ValueError, match="settle"):
