@@ -18,6 +18,7 @@ Three layers, each testable alone:
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import io
 import threading
@@ -28,9 +29,10 @@ import scipy.signal
 
 from .comfort import weighting_response
 from .design import scale_suspension
-from .fullcar import BAJA, DOF_NAMES, FullCarParameters, matrices
+from .fullcar import BAJA, DOF_NAMES, FullCarParameters, matrices, road_forces
+from .integration import newmark
 from .modal import modal_analysis
-from .simulation import simulate
+from .road import road_profile, wheel_inputs
 from .spectral import lift_off_probability
 
 SLIDERS = ("stiffness_scale", "rear_stiffness_scale", "damping_scale", "seat_stiffness_scale")
@@ -60,14 +62,17 @@ class SeatResponse:
     seat_weighted_rms : float
         Seat a_w, ISO 2631-1 Wk-weighted r.m.s. (Eq. 1 of clause 6.1), m/s^2: the
         Welch PSD weighted by |Wk(f)|^2 and integrated (Parseval).
-    lift_off : ndarray, shape (4,)
-        Share of time (0 to 1) each tire FR, FL, RL, RR would pull, P(F_tire < 0) for
-        the Gaussian road (:func:`bajanb.spectral.lift_off_probability`, frequency
-        domain: a statistic of the road class and speed, not of this one record).
     params : FullCarParameters
         The car after scaling.
     speed : float
         m/s.
+    road_class : str or float
+        ISO 8608 class or Gd(n0) in m^3.
+    lift_off : ndarray, shape (4,)
+        Share of time (0 to 1) each tire FR, FL, RL, RR would pull, P(F_tire < 0) for
+        the Gaussian road (:func:`bajanb.spectral.lift_off_probability`, frequency
+        domain: a statistic of the road class and speed, not of this one record).
+        Computed on first use, so the explorer can show the picture before it.
     """
 
     t: np.ndarray
@@ -78,9 +83,36 @@ class SeatResponse:
     body_rms: float
     wheel_rms: float
     seat_weighted_rms: float
-    lift_off: np.ndarray
     params: FullCarParameters
     speed: float
+    road_class: object = "H"
+
+    @functools.cached_property
+    def lift_off(self):
+        with _one_blas_thread():
+            return lift_off_probability(self.road_class, self.speed, self.params, points=1000)
+
+
+@functools.cache
+def _blas_controller():
+    try:
+        from threadpoolctl import ThreadpoolController
+    except ImportError:
+        return None
+    return ThreadpoolController()
+
+
+def _one_blas_thread():
+    """Run BLAS on one thread inside the block, if threadpoolctl is installed.
+
+    The explorer's products are small (20,000 x 16 by 16 x 8): BLAS threads cost more
+    than they save, and on a busy machine much more (one 20 s simulation measured 13 ms
+    on one thread against 64 ms with OpenBLAS's default threads, 2 busy cores).
+    """
+    controller = _blas_controller()
+    if controller is None:
+        return contextlib.nullcontext()
+    return controller.limit(limits=1, user_api="blas")
 
 
 def car(
@@ -134,6 +166,17 @@ def car(
     )
 
 
+@functools.lru_cache(maxsize=8)
+def _wheel_inputs(road_class, speed, duration, dt, seed, wheelbase):
+    """Road under the four wheels (t, dt, z, z_rate), cached: the baseline and the current
+    car drive the same road. The arrays are shared, so they are made read-only."""
+    profile = road_profile(road_class, speed, duration, dt, seed=seed)
+    z, z_rate = wheel_inputs(profile, wheelbase)
+    for array in (profile.t, z, z_rate):
+        array.setflags(write=False)
+    return profile.t, profile.dt, z, z_rate
+
+
 def seat_response(
     road_class="H",
     speed_kmh=36.0,
@@ -185,24 +228,28 @@ def seat_response(
         raise ValueError(f"settle must be in [0, duration), got {settle!r}")
     params = car(stiffness_scale, damping_scale, rear_stiffness_scale, seat_stiffness_scale)
     speed = speed_kmh / 3.6
-    result = simulate(road_class, speed, duration, dt, params, seed)
-    steady = result.t >= settle
-    a = result.a[steady]
-    f, psd = scipy.signal.welch(a[:, 0], fs=1.0 / dt, nperseg=min(4096, a.shape[0]))
+    with _one_blas_thread():
+        # simulate()'s linear path, with the road shared by every car on it
+        t, step, z, z_rate = _wheel_inputs(road_class, speed, duration, dt, seed, params.wheelbase)
+        M, C, K = matrices(params)
+        _, _, acceleration = newmark(M, C, K, road_forces(params, z, z_rate), step)
+        steady = t >= settle
+        a = acceleration[steady]
+        f, psd = scipy.signal.welch(a[:, 0], fs=1.0 / dt, nperseg=min(4096, a.shape[0]))
     weighted = np.sqrt(np.sum(np.abs(weighting_response(f, "Wk")) ** 2 * psd) * (f[1] - f[0]))
     rms = np.sqrt(np.mean(a**2, axis=0))
     return SeatResponse(
-        result.t,
-        result.a[:, 0],
+        t,
+        acceleration[:, 0],
         f,
         psd,
         float(rms[0]),
         float(rms[1]),
         float(rms[5]),
         float(weighted),
-        lift_off_probability(road_class, speed, params),
         params,
         speed,
+        road_class,
     )
 
 
@@ -336,6 +383,26 @@ def minmax_decimate(x, y, bins):
     return x[index], y[index]
 
 
+def nice_ceiling(value):
+    """Smallest round number >= `value` (> 0): 1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6 or 8 times 10^k.
+
+    The explorer's y-limits sit on this ladder, so a small change of the baseline keeps
+    them, and it adds at most a third (a step of the ladder is at most 4/3).
+
+    Examples
+    --------
+    >>> [nice_ceiling(v) for v in (0.7, 1.0, 1.3, 37.0, 81.0)]
+    [0.8, 1.0, 1.5, 40.0, 100.0]
+    """
+    if not np.isfinite(value) or value <= 0:
+        raise ValueError(f"value must be finite and > 0, got {value!r}")
+    power = 10.0 ** np.floor(np.log10(value))
+    for step in (1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0):
+        if step * power >= value * (1 - 1e-12):
+            return float(round(step * power, 12))
+    return float(10 * power)
+
+
 def mode_names(params=BAJA):
     """Natural frequencies and, per mode, the DoF that holds most of its kinetic energy.
 
@@ -430,11 +497,12 @@ class Explorer:
     def __init__(self, road_class="H", speed_kmh=36.0, figsize=(10.0, 3.4)):
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
+        from matplotlib.ticker import NullLocator
 
         self.figure = Figure(figsize=figsize, dpi=100)
         self.canvas = FigureCanvasAgg(self.figure)
         self.ax_time, self.ax_psd = self.figure.subplots(1, 2)
-        self.figure.subplots_adjust(left=0.07, right=0.99, bottom=0.15, top=0.9, wspace=0.2)
+        self.figure.subplots_adjust(left=0.07, right=0.99, bottom=0.14, top=0.86, wspace=0.2)
         grey, blue = dict(color="0.65", lw=0.9, zorder=1), dict(color="C0", lw=0.6, zorder=2)
         self.base_lines = (
             self.ax_time.plot([], [], **grey)[0],
@@ -454,29 +522,39 @@ class Explorer:
         self.ax_psd.legend(
             (self.base_lines[1], self.lines[1]), ("Table 2 car", "your setting"), loc="lower left"
         )
-        self.road = None  # (road_class, speed_kmh) the background was drawn for
-        self.background = None
+        self.ax_time.set(xlim=(0.0, 20.0), title="seat acceleration")
+        self.ax_psd.yaxis.set_minor_locator(NullLocator())  # 7 decades: majors are enough
+        self.caption = self.figure.text(0.5, 0.995, "", ha="center", va="top", fontsize=11)
+        self.road = None  # (road_class, speed_kmh) of the grey lines
+        self.limits = self.background = None  # y-limits of the cached axes, and the cache
         self.current = self.baseline = None
         self.update(road_class, speed_kmh)
 
-    def _draw_background(self, road_class, speed_kmh):
-        base = self.baseline
-        bins = max(int(self.ax_time.bbox.width), 1)
-        self.base_lines[0].set_data(*minmax_decimate(base.t, base.seat_acceleration, bins))
+    def _limits(self, base):
+        """y-limits from Table 2's car alone, on a 1-2-5 ladder (they rarely move)."""
         band = (base.f >= PSD_BAND[0]) & (base.f <= PSD_BAND[1])
-        self.base_lines[1].set_data(base.f[band], base.psd[band])
-        peak = np.abs(base.seat_acceleration).max()
-        self.ax_time.set(xlim=(base.t[0], base.t[-1]), ylim=(-1.3 * peak, 1.3 * peak))
-        self.ax_time.set_title(f"class {road_class}, {speed_kmh:g} km/h (grey: Table 2 car)")
-        top = base.psd[band].max()
-        self.ax_psd.set_ylim(top * 1e-6, top * 30)
-        for line in self.lines:
-            line.set_visible(False)
+        peak = nice_ceiling(1.1 * np.abs(base.seat_acceleration).max())
+        top = 10.0 ** np.ceil(np.log10(30 * base.psd[band].max()))
+        return (-peak, peak), (top * 1e-8, top)
+
+    def _draw_axes(self, limits):
+        """Draw and cache everything but the lines and the caption."""
+        self.ax_time.set_ylim(limits[0])
+        self.ax_psd.set_ylim(limits[1])
+        dynamic = (*self.base_lines, *self.lines, self.caption)
+        for artist in dynamic:
+            artist.set_visible(False)
         self.canvas.draw()
         self.background = self.canvas.copy_from_bbox(self.figure.bbox)
-        for line in self.lines:
-            line.set_visible(True)
-        self.road = (road_class, speed_kmh)
+        for artist in dynamic:
+            artist.set_visible(True)
+        self.limits = limits
+
+    def _set_lines(self, lines, response):
+        bins = max(int(self.ax_time.bbox.width), 1)
+        lines[0].set_data(*minmax_decimate(response.t, response.seat_acceleration, bins))
+        band = (response.f >= PSD_BAND[0]) & (response.f <= PSD_BAND[1])
+        lines[1].set_data(response.f[band], response.psd[band])
 
     def update(
         self,
@@ -489,41 +567,50 @@ class Explorer:
     ):
         """Compute one setting, update the figure's artists, render once.
 
+        The axes (ticks, labels, grid) are drawn only when Table 2's car on the new road
+        needs other y-limits; otherwise the cached axes are restored and only the grey
+        and the coloured lines and the caption are drawn on them.
+
         Returns
         -------
         bytes
             The figure as PNG. :attr:`current` and :attr:`baseline` hold the two
             :class:`SeatResponse`.
         """
-        current = seat_response(
-            road_class,
-            speed_kmh,
-            stiffness_scale,
-            damping_scale,
-            rear_stiffness_scale,
-            seat_stiffness_scale,
-        )
-        self.current, self.baseline = current, baseline_response(road_class, float(speed_kmh))
-        if self.road != (road_class, float(speed_kmh)):
-            self._draw_background(road_class, float(speed_kmh))
-        bins = max(int(self.ax_time.bbox.width), 1)
-        self.lines[0].set_data(*minmax_decimate(current.t, current.seat_acceleration, bins))
-        band = (current.f >= PSD_BAND[0]) & (current.f <= PSD_BAND[1])
-        self.lines[1].set_data(current.f[band], current.psd[band])
+        speed_kmh = float(speed_kmh)
+        scales = (stiffness_scale, damping_scale, rear_stiffness_scale, seat_stiffness_scale)
+        self.baseline = baseline_response(road_class, speed_kmh)
+        if all(scale == 1.0 for scale in scales):  # Table 2's car: the same run
+            self.current = self.baseline
+        else:
+            self.current = seat_response(road_class, speed_kmh, *scales)
+        if self.road != (road_class, speed_kmh):
+            self._set_lines(self.base_lines, self.baseline)
+            self.caption.set_text(f"class {road_class}, {speed_kmh:g} km/h")
+            self.road = (road_class, speed_kmh)
+            limits = self._limits(self.baseline)
+            if limits != self.limits:
+                self._draw_axes(limits)
+        self._set_lines(self.lines, self.current)
         self.canvas.restore_region(self.background)
-        self.ax_time.draw_artist(self.lines[0])
-        self.ax_psd.draw_artist(self.lines[1])
+        for number, axes in enumerate((self.ax_time, self.ax_psd)):
+            axes.draw_artist(self.base_lines[number])
+            axes.draw_artist(self.lines[number])
+        self.figure.draw_artist(self.caption)
         return self.png()
 
     def png(self):
-        """The canvas as it stands, PNG bytes (fast zlib level: the image is redrawn often)."""
+        """The canvas as it stands, as PNG bytes.
+
+        A 64-colour palette (fast octree) and zlib level 1: half the encoding time of a
+        full-colour PNG and a third of the bytes, with no visible loss on line art.
+        """
         from PIL import Image
 
-        rgba = np.asarray(self.canvas.buffer_rgba())
+        rgb = np.ascontiguousarray(np.asarray(self.canvas.buffer_rgba())[..., :3])
+        palette = Image.fromarray(rgb).quantize(colors=64, method=Image.Quantize.FASTOCTREE)
         buffer = io.BytesIO()
-        Image.fromarray(np.ascontiguousarray(rgba[..., :3])).save(
-            buffer, format="png", compress_level=1
-        )
+        palette.save(buffer, format="png", compress_level=1)
         return buffer.getvalue()
 
     def widget(self, road_classes="ABCDEFGH"):
@@ -550,8 +637,7 @@ class Explorer:
             seat_stiffness_scale=w.FloatSlider(description="seat k1 x", **scale),
         )
         for slider in sliders.values():
-            slider.style.description_width = "110px"
-            slider.layout.width = "420px"
+            slider.style.description_width = "100px"
         image = w.Image(value=self.png(), format="png")
         text = w.HTML(value=readout_html(self.current, self.baseline, "start"))
         pending = {}
@@ -559,7 +645,11 @@ class Explorer:
 
         def request(_change=None):
             with wake:
-                pending["values"] = {name: s.value for name, s in sliders.items()}
+                # a slider's float can arrive as 38.99999999999999: round off the float noise
+                pending["values"] = {
+                    name: s.value if isinstance(s.value, str) else round(s.value, 9)
+                    for name, s in sliders.items()
+                }
                 wake.notify()
 
         def render_loop():
@@ -570,7 +660,9 @@ class Explorer:
                     values = pending.pop("values")
                 try:
                     png = self.update(**values)
-                    setting = ",".join(f"{v}" for v in values.values())
+                    setting = ",".join(
+                        f"{v:g}" if not isinstance(v, str) else v for v in values.values()
+                    )
                     image.value = png
                     text.value = readout_html(self.current, self.baseline, setting)
                 except Exception as error:  # show it: a silent render thread helps no one

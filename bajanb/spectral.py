@@ -259,7 +259,7 @@ def comfort_map(road_classes, speeds, params=BAJA, curve="Wk", dof=0):
     return scale[:, None] * per_speed[None, :]
 
 
-def lift_off_probability(road_class, speed, params=BAJA, gravity=GRAVITY):
+def lift_off_probability(road_class, speed, params=BAJA, gravity=GRAVITY, points=2000):
     """Share of time each tire would pull, P(F_tire < 0), for a Gaussian road.
 
     A linear car on a Gaussian road has a Gaussian dynamic tire force of r.m.s.
@@ -279,6 +279,9 @@ def lift_off_probability(road_class, speed, params=BAJA, gravity=GRAVITY):
         The car (default Table 2's).
     gravity : float, optional
         Gravitational acceleration in m/s^2.
+    points : int, optional
+        Frequencies of :func:`spectral_response` (1000 changes sigma_F by about 2e-6
+        relative on Table 2's car; the explorer uses it).
 
     Returns
     -------
@@ -302,6 +305,6 @@ def lift_off_probability(road_class, speed, params=BAJA, gravity=GRAVITY):
     >>> bool(np.allclose(lift_off_probability("E", 10.0), scipy.stats.norm.sf(z), rtol=1e-12))
     True
     """
-    sigma = spectral_response(road_class, speed, params).tire_load_rms
+    sigma = spectral_response(road_class, speed, params, points=points).tire_load_rms
     static = static_wheel_loads(params, gravity)
     return 0.5 * scipy.special.erfc(static / (sigma * np.sqrt(2.0)))

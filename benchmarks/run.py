@@ -106,6 +106,77 @@ def bench_slider(quick):
     return [("explorer update (20 s at 1 kHz, compute only)", update, "target < 150 ms")]
 
 
+def bench_explorer_browser(quick):
+    """Notebook 07 in JupyterLab and headless Chromium: key press to the new figure painted."""
+    import shutil
+    import tempfile
+
+    sys.path.insert(0, str(ROOT / "tests" / "browser"))
+    try:
+        import labdriver
+        import playwright  # noqa: F401
+    except ImportError as error:
+        print(f"explorer browser benchmark skipped: {error}", file=sys.stderr)
+        return []
+    if not (shutil.which("chromium") or shutil.which("chromium-browser")):
+        print("explorer browser benchmark skipped: no chromium on PATH", file=sys.stderr)
+        return []
+    presses = 3 if quick else 20
+    with tempfile.TemporaryDirectory() as folder:
+        with labdriver.jupyterlab(folder) as (base, name), labdriver.chromium() as page:
+            labdriver.run_notebook(page, base, name)
+            handles = page.locator(f"{labdriver.EXPLORER} .noUi-handle")
+            labdriver.install_paint_probe(page)
+            speed, stiffness = handles.nth(1), handles.nth(2)
+            # speed: every press is a new road and a new Table 2 baseline (two simulations)
+            speed_ms = [
+                labdriver.press_and_time(page, speed, "ArrowRight", f",{36 + i},")
+                for i in range(1, presses + 1)
+            ]
+            # stiffness: only the car changes (one simulation, the grey background is kept)
+            stiffness_ms = [
+                labdriver.press_and_time(page, stiffness, "ArrowRight", "") for _ in range(presses)
+            ]
+            # a drag: five presses as fast as the keyboard sends them; time to the last frame
+            settle_ms, frames = [], []
+            for burst in range(1 if quick else 3):
+                before = labdriver.probe_state(page)
+                target = 36 + presses + 5 * (burst + 1)
+                for _ in range(5):
+                    speed.press("ArrowRight")
+                page.wait_for_function(
+                    "(s) => document.querySelector('.bajanb-explorer table.bajanb-readout')"
+                    ".dataset.setting.includes(s)",
+                    arg=f",{target},",
+                    timeout=60_000,
+                )
+                page.wait_for_timeout(1000)  # any stale frame would arrive now
+                state = labdriver.probe_state(page)
+                painted = state["paints"][len(before["paints"]) :]
+                settle_ms.append(painted[-1]["t"] - state["presses"][len(before["presses"])])
+                frames.append(len(painted))
+    speed_s, stiffness_s = np.array(speed_ms) / 1e3, np.array(stiffness_ms) / 1e3
+    return [
+        (
+            f"explorer in JupyterLab: key press to figure painted, speed slider, {presses} presses",
+            float(np.median(speed_s)),
+            "target <= 150 ms",
+        ),
+        ("p90, speed slider", float(np.percentile(speed_s, 90)), "target <= 250 ms"),
+        (
+            f"explorer in JupyterLab: the same, stiffness slider (only the car), {presses} presses",
+            float(np.median(stiffness_s)),
+            "target <= 150 ms",
+        ),
+        ("p90, stiffness slider", float(np.percentile(stiffness_s, 90)), "target <= 250 ms"),
+        (
+            "explorer drag: 5 fast presses to the last frame painted",
+            float(np.median(settle_ms) / 1e3),
+            f"frames painted per drag: {', '.join(map(str, frames))} (5 presses each)",
+        ),
+    ]
+
+
 def bench_spectral(quick):
     from bajanb.comfort import rms, weight
     from bajanb.spectral import comfort_map, spectral_response
@@ -270,6 +341,7 @@ def main(argv=None):
         bench_road,
         bench_sum_of_cosines,
         bench_slider,
+        bench_explorer_browser,
         bench_spectral,
         bench_wheelhop,
         bench_endurance,

@@ -18,6 +18,7 @@ from bajanb.explorer import (
     minmax_decimate,
     mode_names,
     mode_sensitivity,
+    nice_ceiling,
     readout,
     readout_html,
     seat_response,
@@ -51,8 +52,10 @@ def test_weighted_rms_matches_the_time_domain_filter():
 
 def test_lift_off_is_the_gaussian_statistic_of_the_scaled_car():
     r = seat_response("G", 36.0, stiffness_scale=1.5, seat_stiffness_scale=0.5)
-    expected = lift_off_probability("G", 10.0, car(1.5, seat_stiffness_scale=0.5))
-    np.testing.assert_allclose(r.lift_off, expected, rtol=1e-12)
+    moved = car(1.5, seat_stiffness_scale=0.5)
+    np.testing.assert_allclose(r.lift_off, lift_off_probability("G", 10.0, moved, points=1000))
+    # 1000 frequencies instead of 2000: the same share to 4 digits
+    np.testing.assert_allclose(r.lift_off, lift_off_probability("G", 10.0, moved), rtol=1e-4)
     assert r.lift_off.shape == (4,) and np.all((r.lift_off > 0) & (r.lift_off < 0.5))
 
 
@@ -88,7 +91,7 @@ def test_readout_compares_with_table_2():
     assert [row[0] for row in rows][:3] == ["seat a_w (Wk)", "body RMS", "front-left wheel RMS"]
     for _, _, before, after in rows[:3]:
         assert after == pytest.approx(2 * before, rel=1e-9)  # one class rougher: twice the RMS
-    assert rows[3][2] == pytest.approx(100 * lift_off_probability("C", 10.0).max())
+    assert rows[3][2] == pytest.approx(100 * lift_off_probability("C", 10.0).max(), rel=1e-4)
     text = readout(rougher, base)
     assert text.count("+100.0 %") == 3 and len(text.splitlines()) == 5
     assert "+0.0 %" in readout(base)
@@ -153,9 +156,21 @@ def test_explorer_keeps_baseline_and_limits_while_the_car_changes():
     assert e.current.params.seat_stiffness == 2 * BAJA.seat_stiffness
     assert len(e.lines[0].get_xdata()) <= 2 * e.ax_time.bbox.width  # decimated
     assert e.ax_psd.get_xlim() == pytest.approx((0.5, 50.0))
-    e.update("D", 36.0, stiffness_scale=0.5)  # a new road: new baseline, new limits
-    assert e.background is not background
-    assert e.ax_time.get_ylim()[1] == pytest.approx(2 * limits[0][1], rel=1e-9)
+    e.update("D", 36.0, stiffness_scale=0.5)  # a new road: a new baseline, twice as large
+    assert np.array_equal(e.base_lines[0].get_ydata(), 2 * grey[0][:, 1])
+    top = e.ax_time.get_ylim()[1]
+    assert top == nice_ceiling(top) and top >= 1.1 * np.abs(e.baseline.seat_acceleration).max()
+    assert e.ax_psd.get_ylim()[1] >= 30 * e.baseline.psd[(e.baseline.f >= 0.5)].max()
+
+
+def test_nice_ceiling():
+    rng = np.random.default_rng(2)
+    for value in 10.0 ** rng.uniform(-3, 4, 200):
+        ceiling = nice_ceiling(value)
+        assert value <= ceiling <= 4 / 3 * value * (1 + 1e-12)
+        assert nice_ceiling(ceiling) == ceiling
+    with pytest.raises(ValueError, match="value"):
+        nice_ceiling(0.0)
 
 
 def test_widget_last_value_wins():
@@ -180,9 +195,9 @@ def test_widget_last_value_wins():
         speed.value = value
     readout_widget = box.children[0].children[1]
     deadline = time.monotonic() + 30
-    while "C,41.0," not in readout_widget.value and time.monotonic() < deadline:
+    while "C,41," not in readout_widget.value and time.monotonic() < deadline:
         time.sleep(0.05)
-    assert "C,41.0," in readout_widget.value
+    assert "C,41," in readout_widget.value
     assert drawn == [37.0, 41.0]  # 38, 39 and 40 were skipped, not queued
     assert e.current.speed == pytest.approx(41.0 / 3.6)
 
