@@ -531,11 +531,22 @@ class Explorer:
         self.update(road_class, speed_kmh)
 
     def _limits(self, base):
-        """y-limits from Table 2's car alone, on a 1-2-5 ladder (they rarely move)."""
+        """y-limits from Table 2's car alone, round numbers with hysteresis.
+
+        The limits stay while the baseline's peak (and PSD maximum) still sits well
+        inside them, so stepping the speed redraws the axes only now and then; when they
+        must move, they move to a round number (:func:`nice_ceiling`, decades for the
+        PSD) with room to spare.
+        """
         band = (base.f >= PSD_BAND[0]) & (base.f <= PSD_BAND[1])
-        peak = nice_ceiling(1.1 * np.abs(base.seat_acceleration).max())
-        top = 10.0 ** np.ceil(np.log10(30 * base.psd[band].max()))
-        return (-peak, peak), (top * 1e-8, top)
+        peak, top = np.abs(base.seat_acceleration).max(), base.psd[band].max()
+        if self.limits is not None:
+            (_, old_peak), (_, old_top) = self.limits
+            if 1.05 * peak <= old_peak <= 2.0 * peak and 3 * top <= old_top <= 3000 * top:
+                return self.limits
+        new_peak = nice_ceiling(1.3 * peak)
+        new_top = 10.0 ** np.ceil(np.log10(30 * top))
+        return (-new_peak, new_peak), (new_top * 1e-8, new_top)
 
     def _draw_axes(self, limits):
         """Draw and cache everything but the lines and the caption."""

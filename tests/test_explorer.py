@@ -159,8 +159,8 @@ def test_explorer_keeps_baseline_and_limits_while_the_car_changes():
     e.update("D", 36.0, stiffness_scale=0.5)  # a new road: a new baseline, twice as large
     assert np.array_equal(e.base_lines[0].get_ydata(), 2 * grey[0][:, 1])
     top = e.ax_time.get_ylim()[1]
-    assert top == nice_ceiling(top) and top >= 1.1 * np.abs(e.baseline.seat_acceleration).max()
-    assert e.ax_psd.get_ylim()[1] >= 30 * e.baseline.psd[(e.baseline.f >= 0.5)].max()
+    assert top == nice_ceiling(top) and top >= 1.05 * np.abs(e.baseline.seat_acceleration).max()
+    assert e.ax_psd.get_ylim()[1] >= 3 * e.baseline.psd[(e.baseline.f >= 0.5)].max()
 
 
 def test_nice_ceiling():
@@ -217,3 +217,15 @@ def test_bad_input():
         seat_response("H", 36.0, duration=2.0, settle=3.0)
     with pytest.raises(ValueError, match="road_class"):
         seat_response("I", 36.0)
+
+
+def test_speed_steps_keep_the_axes_most_of_the_time():
+    e = Explorer("E", 36.0)
+    redraws = 0
+    for speed in range(37, 57):
+        limits = e.limits
+        e.update("E", float(speed))
+        redraws += e.limits != limits
+        peak = np.abs(e.baseline.seat_acceleration).max()
+        assert 1.05 * peak <= e.limits[0][1] <= 2 * peak  # the baseline always fits
+    assert redraws <= 4  # hysteresis: 20 steps of 1 km/h, a few new axes
