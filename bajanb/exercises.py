@@ -16,6 +16,7 @@ removed by ``tools/student_edition.py`` from the copy a teacher hands out.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -132,6 +133,7 @@ def check(key: str, value) -> bool:
 
 
 @answer("07.1", rtol=0.0, atol=0.2, hint="sweep damping_scale 0.5, 1, ..., 4 (seat_response)")
+@functools.cache
 def _best_damping():
     from .explorer import seat_response
 
