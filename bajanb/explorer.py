@@ -9,11 +9,14 @@ Three layers, each testable alone:
   notebook's "which slider moves which mode".
 * :class:`Explorer` keeps one matplotlib figure alive and updates its artists: Table 2's
   car in grey behind the current setting, a fixed PSD frequency axis, y-limits that stay
-  put while only the car changes, min/max-decimated traces. While only the car changes
-  it redraws just the two coloured lines over a cached background (blitting).
+  put while only the car changes, min/max-decimated traces. The axes (ticks, labels,
+  grid) are drawn once and cached; an update restores them and draws only the lines
+  and the caption on top (blitting), then encodes one PNG.
 * :meth:`Explorer.widget` wires ipywidgets sliders to it. A slider move only records the
   latest values; one background thread renders, always the newest request, so a drag
   never queues stale frames (the last value wins, intermediate values may be skipped).
+  The picture goes out first, the readout (which needs the lift-off statistic) right
+  after it.
 """
 
 from __future__ import annotations
@@ -85,7 +88,7 @@ class SeatResponse:
     seat_weighted_rms: float
     params: FullCarParameters
     speed: float
-    road_class: object = "H"
+    road_class: object
 
     @functools.cached_property
     def lift_off(self):
@@ -191,6 +194,11 @@ def seat_response(
 ):
     """Simulate the car and summarise the seat's acceleration (one slider update).
 
+    The paper's routine, as :func:`bajanb.simulation.simulate` runs it for linear tires:
+    ISO 8608 road (Eqs. 4, 5), wheel inputs with the rear delay (Eq. 6), Newmark on the
+    matrices of Eq. 7, from rest. The road is cached per class, speed and seed, so
+    Table 2's car and the current setting drive the very same road.
+
     Parameters
     ----------
     road_class : str or float, optional
@@ -235,7 +243,7 @@ def seat_response(
         _, _, acceleration = newmark(M, C, K, road_forces(params, z, z_rate), step)
         steady = t >= settle
         a = acceleration[steady]
-        f, psd = scipy.signal.welch(a[:, 0], fs=1.0 / dt, nperseg=min(4096, a.shape[0]))
+        f, psd = scipy.signal.welch(a[:, 0], fs=1.0 / step, nperseg=min(4096, a.shape[0]))
     weighted = np.sqrt(np.sum(np.abs(weighting_response(f, "Wk")) ** 2 * psd) * (f[1] - f[0]))
     rms = np.sqrt(np.mean(a**2, axis=0))
     return SeatResponse(

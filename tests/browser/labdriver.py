@@ -206,6 +206,14 @@ def _run_all_cells(page, attempts=5):
     raise AssertionError("could not open JupyterLab's Run menu")
 
 
+def _raised(page):
+    """True once a cell's error (a traceback) is on the page; warnings on stderr are not."""
+    return any(
+        "Traceback" in text or "Error:" in text
+        for text in page.locator(ERROR_OUTPUTS).all_inner_texts()
+    )
+
+
 def _fail(page, what):
     printed = kernel_output(page)
     raise AssertionError(
@@ -233,7 +241,7 @@ def run_notebook(page, base, name, timeout=180.0):
         _run_all_cells(page)
         started = time.monotonic()
         while time.monotonic() - started < 45 and time.monotonic() < deadline:
-            if page.locator(ERROR_OUTPUTS).count():
+            if _raised(page):
                 page.wait_for_timeout(500)  # let the traceback finish rendering
                 _fail(page, f"a cell of {name} raised")
             if page.locator(f"{EXPLORER} img").count():
@@ -244,7 +252,7 @@ def run_notebook(page, base, name, timeout=180.0):
     else:
         _fail(page, f"the explorer of {name} did not appear")
     while time.monotonic() < deadline:
-        if page.locator(ERROR_OUTPUTS).count():
+        if _raised(page):
             page.wait_for_timeout(500)
             _fail(page, f"a cell of {name} raised")
         idle = page.locator(".jp-Notebook-ExecutionIndicator[data-status='idle']").count()
