@@ -341,6 +341,7 @@ def lift_off_probability(
     speed: float,
     params: FullCarParameters = BAJA,
     gravity: float = GRAVITY,
+    points: int = 2000,
 ) -> np.ndarray:
     """Share of time each tire would pull, P(F_tire < 0), for a Gaussian road.
 
@@ -361,6 +362,9 @@ def lift_off_probability(
         The car (default Table 2's).
     gravity : float, optional
         Gravitational acceleration in m/s^2.
+    points : int, optional
+        Frequencies of :func:`spectral_response` (1000 changes sigma_F by about 2e-6
+        relative on Table 2's car; the explorer uses it).
 
     Returns
     -------
@@ -384,6 +388,6 @@ def lift_off_probability(
     >>> bool(np.allclose(lift_off_probability("E", 10.0), scipy.stats.norm.sf(z), rtol=1e-12))
     True
     """
-    sigma = spectral_response(road_class, speed, params).tire_load_rms
+    sigma = spectral_response(road_class, speed, params, points=points).tire_load_rms
     static = static_wheel_loads(params, gravity)
     return 0.5 * scipy.special.erfc(static / (sigma * np.sqrt(2.0)))
