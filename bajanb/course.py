@@ -2,7 +2,8 @@
 
 The road is built in space, not time: one lap of right and left tracks is
 synthesised on its own length (so laps join without a step), each track with a
-unit roughness spectrum (Eq. 4 and the corrected Eq. 5 in cycles/m), then scaled
+unit roughness spectrum (Eq. 4 and the corrected Eq. 5 in cycles/m, the lines of
+:func:`bajanb.road.spatial_lines`, the generator :func:`bajanb.road.road_profile` uses), then scaled
 by sqrt(Gd(n0)) of the section it lies in. The scale ramps linearly over
 `transition` metres at each boundary, so the height stays continuous. The car
 sits at x(t), piecewise linear in time at each section's speed; the front
@@ -17,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .road import ISO_BAND, REFERENCE_SPATIAL_FREQUENCY, roughness_coefficient
+from .road import ISO_BAND, roughness_coefficient, spatial_lines
 
 
 @dataclass(frozen=True)
@@ -184,25 +185,13 @@ def course_road(course, seed=0, dx=0.01, cutoff=0.2, band=ISO_BAND):
         raise ValueError(f"dx must be in (0, {1 / (4 * band[1]):.4g}) m")
     points = round(course.lap_length / dx)
     dx = course.lap_length / points
-    k = np.arange(
-        math.ceil(band[0] * course.lap_length), math.floor(band[1] * course.lap_length) + 1
-    )
-    k = k[k >= 1]
-    n = k / course.lap_length
-    dn = 1 / course.lap_length
-    rng = np.random.default_rng(seed)
-    psi, phi = rng.uniform(0, 2 * np.pi, (2, k.size))
-    unit = REFERENCE_SPATIAL_FREQUENCY**2 / n**2  # Gd(n) / Gd(n0), w = 2
-    gamma = cutoff**2 / (cutoff**2 + n**2)
-    amplitude = np.sqrt(2 * unit * dn)
-    right = amplitude * np.exp(1j * psi)
-    left = amplitude * (np.sqrt(gamma) * np.exp(1j * psi) + np.sqrt(1 - gamma) * np.exp(1j * phi))
+    lines = spatial_lines(1.0, course.lap_length, seed, band, cutoff)  # unit Gd(n0)
     height, slope = np.empty((2, points)), np.empty((2, points))
-    for track, coefficients in enumerate((right, left)):
+    for track, coefficients in enumerate((lines.right, lines.left)):
         spectrum = np.zeros(points // 2 + 1, dtype=complex)
-        spectrum[k] = coefficients * points / 2
+        spectrum[lines.index] = coefficients * points / 2
         height[track] = np.fft.irfft(spectrum, n=points)
-        spectrum[k] *= 2j * np.pi * n
+        spectrum[lines.index] *= 2j * np.pi * lines.n
         slope[track] = np.fft.irfft(spectrum, n=points)
     x = np.arange(points) * dx
     scale, scale_slope = _amplitude(course, x)

@@ -293,13 +293,140 @@ def _check_grid(speed, duration, dt, band):
     return speed, duration, dt, steps, (n_low, n_high)
 
 
+def _line_index(lowest, highest, name):
+    """The integers k >= 1 from ceil(lowest) to floor(highest): the lines inside the band."""
+    k = np.arange(math.ceil(lowest), math.floor(highest) + 1)
+    k = k[k >= 1]
+    if k.size == 0:
+        raise ValueError(f"{name} too short: no spectral line falls inside the road band")
+    return k
+
+
+def _draw_lines(index, psd, gamma, spacing, seed, eq5):
+    """The line generator of Eqs. 4 and 5, in space or in time alike.
+
+    Given the PSD Gd and the coherence gamma at each line (cycles/m and m^3, or Hz
+    and m^2/Hz) and the line spacing (dn or df), draws psi_k then phi_k uniform on
+    [0, 2 pi) and returns (right, left, right_amplitude, coherent_amplitude,
+    incoherent_amplitude, psi, phi), amplitudes in m.
+    """
+    rng = np.random.default_rng(seed)
+    psi = rng.uniform(0.0, 2.0 * np.pi, index.size)
+    phi = rng.uniform(0.0, 2.0 * np.pi, index.size)
+    coherent_psd = gamma * psd
+    right_amplitude = np.sqrt(2.0 * psd * spacing)
+    coherent_amplitude = np.sqrt(2.0 * (coherent_psd if eq5 == "corrected" else psd) * spacing)
+    incoherent_amplitude = np.sqrt(2.0 * (psd - coherent_psd) * spacing)
+    right = right_amplitude * np.exp(1j * psi)
+    left = coherent_amplitude * np.exp(1j * psi) + incoherent_amplitude * np.exp(1j * phi)
+    return right, left, right_amplitude, coherent_amplitude, incoherent_amplitude, psi, phi
+
+
+@dataclass(frozen=True)
+class SpatialLines:
+    """The discrete spectrum of one periodic road in space (Eqs. 4 and 5 in cycles/m).
+
+    Attributes
+    ----------
+    n : ndarray, shape (K,)
+        Line spatial frequencies n_k = k / length in cycles/m.
+    index : ndarray of int, shape (K,)
+        The integers k.
+    right : ndarray of complex, shape (K,)
+        Right-track complex amplitudes sqrt(2 Gd(n_k) dn) exp(i psi_k) in m.
+    left : ndarray of complex, shape (K,)
+        Left-track complex amplitudes: coherent part along psi_k plus the
+        incoherent part along phi_k, in m.
+    right_amplitude, coherent_amplitude, incoherent_amplitude : ndarray, shape (K,)
+        The real amplitudes of the three cosine terms in m.
+    psi, phi : ndarray, shape (K,)
+        The random phases in rad.
+    length : float
+        Length of the periodic road in m (dn = 1 / length).
+    """
+
+    n: np.ndarray
+    index: np.ndarray
+    right: np.ndarray
+    left: np.ndarray
+    right_amplitude: np.ndarray
+    coherent_amplitude: np.ndarray
+    incoherent_amplitude: np.ndarray
+    psi: np.ndarray
+    phi: np.ndarray
+    length: float
+
+
+def spatial_lines(road_class, length, seed=None, band=ISO_BAND, cutoff=0.2, eq5="corrected"):
+    """Draw the random spectrum lines of one periodic road of `length` m (Eqs. 3 to 5 in space).
+
+    :func:`bajanb.course.course_road` builds its laps from it. It and :func:`road_lines`
+    (the same road driven in time) share one line generator: the same phases, and the
+    same amplitude and coherence formulas, fed with the PSD of :func:`spatial_psd` here
+    and of :func:`temporal_psd` there (equal amplitudes, as Gd(f) df = Gd(n) dn). Lines sit on
+    n_k = k / length (dn = 1 / length) for every k >= 1 with n_k inside `band`;
+    phases psi_k, then phi_k, are uniform on [0, 2 pi). The right track has the
+    amplitudes sqrt(2 Gd(n_k) dn) of :func:`spatial_psd` (ISO 8608, w = ``WAVINESS``);
+    the left one adds a coherent part along psi_k and an incoherent one along phi_k,
+    with the coherence gamma(n) of :func:`coherence` (Eq. 3). See :func:`road_lines`
+    for `eq5`.
+
+    Parameters
+    ----------
+    road_class : str or float
+        Class "A".."H" or Gd(n0) in m^3 (1.0 gives a unit-roughness road to scale later).
+    length : float
+        Length of the periodic road in m, > 0.
+    seed : int or None, optional
+        Seed of ``numpy.random.default_rng``.
+    band : (float, float), optional
+        Spatial band (n_low, n_high) in cycles/m.
+    cutoff : float, optional
+        Coherence cut-off v_l in cycles/m (Eq. 3).
+    eq5 : {"corrected", "printed"}, optional
+        Which form of Eq. 5 builds the left track.
+
+    Returns
+    -------
+    SpatialLines
+
+    Examples
+    --------
+    The lines hold the band integral of the PSD, Gd(n0) n0^2 (1/n_low - 1/n_high) for
+    w = 2, to within the line grid (a Riemann sum, off by about dn / (2 n_low)):
+
+    >>> lines = spatial_lines("C", length=20000.0, seed=1)
+    >>> variance = np.sum(lines.right_amplitude**2) / 2
+    >>> bool(abs(variance / (CLASSES["C"] * 0.1**2 * (1 / 0.011 - 1 / 2.83)) - 1) < 0.01)
+    True
+    """
+    length = _positive("length", length)
+    n_low, n_high = (float(x) for x in band)
+    if not (0 < n_low < n_high and math.isfinite(n_high)):
+        raise ValueError(
+            f"band must be (n_low, n_high) cycles/m with 0 < n_low < n_high, got {band}"
+        )
+    if eq5 not in ("corrected", "printed"):
+        raise ValueError(f"eq5 must be 'corrected' or 'printed', got {eq5!r}")
+    k = _line_index(n_low * length, n_high * length, "length")
+    dn = 1.0 / length
+    n = k * dn
+    gamma = coherence(n, 1.0, cutoff)  # gamma(n): f / speed with speed 1 is n
+    lines = _draw_lines(k, spatial_psd(n, road_class), gamma, dn, seed, eq5)
+    return SpatialLines(n, k, *lines, length)
+
+
 def road_lines(
     road_class, speed, duration, dt, seed=None, band=ISO_BAND, cutoff=0.2, eq5="corrected"
 ):
-    """Draw the random spectrum lines of Eqs. 4 and 5.
+    """Draw the random spectrum lines of Eqs. 4 and 5 for a road driven in time.
 
-    Lines sit on f_k = k / duration (so df = 1 / duration) for every k with
-    f_k / speed inside `band`. Phases psi_k and phi_k are uniform on [0, 2 pi).
+    The road is the one of :func:`spatial_lines` on the length speed * duration, read
+    at x = speed * t (the same line generator, to rounding): lines sit on
+    f_k = k / duration (so df = 1 / duration) for every k with f_k / speed inside
+    `band`, with the amplitudes sqrt(2 Gd(f_k) df) of the temporal PSD (Eq. 1),
+    equal to the spatial sqrt(2 Gd(n_k) dn). Phases psi_k and phi_k are uniform on
+    [0, 2 pi).
 
     Eq. 5 as printed starts with sqrt(2 Gd df); its left track then has the PSD
     2 Gd - Gdc, up to twice the right track's. ``eq5="corrected"`` (default) uses
@@ -329,29 +456,27 @@ def road_lines(
     Returns
     -------
     RoadLines
+
+    Examples
+    --------
+    The road in time is the road in space, read at x = speed * t:
+
+    >>> lines = road_lines("H", 10.0, 20.0, 1e-3, seed=0)
+    >>> space = spatial_lines("H", length=10.0 * 20.0, seed=0)
+    >>> bool(np.array_equal(lines.index, space.index) and np.allclose(lines.f, space.n * 10.0))
+    True
+    >>> bool(np.allclose(lines.left, space.left, rtol=1e-12, atol=0))
+    True
     """
     speed, duration, dt, _, (n_low, n_high) = _check_grid(speed, duration, dt, band)
     if eq5 not in ("corrected", "printed"):
         raise ValueError(f"eq5 must be 'corrected' or 'printed', got {eq5!r}")
     df = 1.0 / duration
-    k = np.arange(math.ceil(n_low * speed * duration), math.floor(n_high * speed * duration) + 1)
-    k = k[k >= 1]
-    if k.size == 0:
-        raise ValueError("duration too short: no spectral line falls inside the road band")
+    k = _line_index(n_low * speed * duration, n_high * speed * duration, "duration")
     f = k * df
-    rng = np.random.default_rng(seed)
-    psi = rng.uniform(0.0, 2.0 * np.pi, k.size)
-    phi = rng.uniform(0.0, 2.0 * np.pi, k.size)
-    gd = temporal_psd(f, speed, road_class)
-    gdc = coherence(f, speed, cutoff) * gd
-    right_amplitude = np.sqrt(2.0 * gd * df)
-    coherent_amplitude = np.sqrt(2.0 * (gdc if eq5 == "corrected" else gd) * df)
-    incoherent_amplitude = np.sqrt(2.0 * (gd - gdc) * df)
-    right = right_amplitude * np.exp(1j * psi)
-    left = coherent_amplitude * np.exp(1j * psi) + incoherent_amplitude * np.exp(1j * phi)
-    return RoadLines(
-        f, k, right, left, right_amplitude, coherent_amplitude, incoherent_amplitude, psi, phi
-    )
+    gamma = coherence(f, speed, cutoff)
+    lines = _draw_lines(k, temporal_psd(f, speed, road_class), gamma, df, seed, eq5)
+    return RoadLines(f, k, *lines)
 
 
 def _synthesise(index, coefficients, steps):
