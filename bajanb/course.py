@@ -14,10 +14,11 @@ meets what the front met, wheelbase/speed later.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
+from .obstacles import CONTACT_LENGTH, Jump, Log, check_obstacles, obstacle_heights
 from .road import ISO_BAND, roughness_coefficient, spatial_lines
 
 
@@ -34,12 +35,17 @@ class Section:
         m, > 0.
     speed : float
         m/s, > 0.
+    obstacles : tuple of Bump, Pothole, Log, Step or Jump, optional
+        Discrete obstacles of :mod:`bajanb.obstacles`, each at its ``position`` in m
+        from the section's start, inside the section and not overlapping on a track;
+        :func:`course_road` adds them to the random road.
     """
 
     name: str
     road_class: object
     length: float
     speed: float
+    obstacles: tuple = ()
 
     def __post_init__(self):
         roughness_coefficient(self.road_class)
@@ -51,6 +57,8 @@ class Section:
                 raise ValueError(
                     f"section {self.name!r}: {field} must be finite and > 0, got {value!r}"
                 )
+        obstacles = check_obstacles(self.obstacles, self.length, f"section {self.name!r}")
+        object.__setattr__(self, "obstacles", obstacles)
 
 
 @dataclass(frozen=True)
@@ -113,6 +121,26 @@ mud and logs); each surface gets the ISO 8608 class usually read for it (graded 
 gravel C to D, rough trail E, rocks F, whoops G); speeds are typical of a Baja car there."""
 
 
+def _with_obstacles(course, obstacles):
+    sections = tuple(
+        replace(s, obstacles=obstacles[s.name]) if s.name in obstacles else s
+        for s in course.sections
+    )
+    return Course(sections, course.transition)
+
+
+BAJA_ENDURANCE_LAP_WITH_OBSTACLES = _with_obstacles(
+    BAJA_ENDURANCE_LAP,
+    {
+        "gravel sweepers": (Jump(height=0.4, length=2.5, position=120.0),),
+        "mud and logs": (Log(diameter=0.15, position=50.0),),
+    },
+)
+""":data:`BAJA_ENDURANCE_LAP` with one jump (a 2.5 m ramp to a 0.4 m lip, taken at
+45 km/h, 120 m into the gravel sweepers) and one 15 cm log across the track (50 m into
+mud and logs, at 15 km/h). Illustrative, like the lap; notebook 11 drives it."""
+
+
 @dataclass(frozen=True)
 class CourseRoad:
     """One lap of road in space, ready to be read at any position.
@@ -153,8 +181,20 @@ def _amplitude(course, x):
     return amplitude, slope
 
 
-def course_road(course, seed=0, dx=0.01, cutoff=0.2, band=ISO_BAND):
+def course_road(
+    course,
+    seed=0,
+    dx=0.01,
+    cutoff=0.2,
+    band=ISO_BAND,
+    enveloping="moving_average",
+    contact_length=CONTACT_LENGTH,
+):
     """Synthesise one lap of right and left tracks (Eqs. 4 and corrected 5, in space).
+
+    The sections' obstacles (:mod:`bajanb.obstacles`), filtered by the tire's
+    enveloping, are added to the random road; without obstacles the road is the
+    random road alone.
 
     Parameters
     ----------
@@ -166,6 +206,11 @@ def course_road(course, seed=0, dx=0.01, cutoff=0.2, band=ISO_BAND):
         Coherence cut-off v_l in cycles/m (Eq. 3).
     band : (float, float), optional
         Spatial band in cycles/m.
+    enveloping : {"moving_average", "two_point", None}, optional
+        Tire enveloping filter of the obstacles (:func:`bajanb.obstacles.envelope`);
+        None reads them with a point follower.
+    contact_length : float, optional
+        Tire contact patch length in m for the enveloping (0.2 m for Table 2's tire).
 
     Returns
     -------
@@ -178,6 +223,14 @@ def course_road(course, seed=0, dx=0.01, cutoff=0.2, band=ISO_BAND):
     >>> road = course_road(BAJA_ENDURANCE_LAP)
     >>> bool(np.abs(np.diff(road.height, axis=1)).max() < 0.02)
     True
+
+    A 15 cm log adds its height to the road (its area, enveloped or not):
+
+    >>> logs = Course((Section("logs", "C", 20.0, 4.0, obstacles=(Log(0.15, 10.0),)),))
+    >>> bare = Course((Section("logs", "C", 20.0, 4.0),))
+    >>> added = course_road(logs).height - course_road(bare).height
+    >>> round(float(added[0].sum() * 0.01 / (np.pi * 0.15**2 / 8 + 0.15**2 / 2)), 3)
+    1.0
     """
     if not isinstance(course, Course):
         raise TypeError(f"course must be a Course, got {type(course).__name__}")
@@ -195,7 +248,18 @@ def course_road(course, seed=0, dx=0.01, cutoff=0.2, band=ISO_BAND):
         slope[track] = np.fft.irfft(spectrum, n=points)
     x = np.arange(points) * dx
     scale, scale_slope = _amplitude(course, x)
-    return CourseRoad(course, dx, height * scale, slope * scale + height * scale_slope)
+    height, slope = height * scale, slope * scale + height * scale_slope
+    offset = 0.0
+    for section in course.sections:
+        if section.obstacles:
+            start, added, added_slope = obstacle_heights(
+                section.obstacles, dx, offset, contact_length, enveloping
+            )
+            where = np.arange(start, start + added.shape[1]) % points
+            np.add.at(height, (slice(None), where), added)
+            np.add.at(slope, (slice(None), where), added_slope)
+        offset += section.length
+    return CourseRoad(course, dx, height, slope)
 
 
 def position(course, t):
