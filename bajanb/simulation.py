@@ -23,6 +23,7 @@ from .fullcar import (
 )
 from .integration import newmark
 from .road import road_profile, wheel_inputs
+from .shocks import car_shock_links
 from .wheelhop import BumpStops, newmark_contact
 
 
@@ -121,6 +122,8 @@ def simulate(
     method="fast",
     tire_contact="linear",
     bump_stops=None,
+    dampers=None,
+    springs=None,
 ):
     """Response of the full car to an ISO 8608 road at constant speed.
 
@@ -151,6 +154,13 @@ def simulate(
         :func:`bajanb.wheelhop.newmark_contact`.
     bump_stops : BumpStops or None, optional
         Bump stops on the four suspensions (unilateral model only).
+    dampers, springs : (front, rear) pair of Damper / Spring, or None, optional
+        Nonlinear shock absorbers and springs of :mod:`bajanb.shocks`, one per axle
+        (unilateral model only); None keeps Table 2's linear wheel rates. Either one
+        makes the suspension links nonlinear, solved by the textbook Newton-Raphson
+        Newmark whatever `method` says (:func:`bajanb.wheelhop.newmark_contact`);
+        ``Damper.linear(c)`` and ``Spring.linear(k)`` give the linear model's steps
+        to rounding.
 
     Returns
     -------
@@ -170,6 +180,11 @@ def simulate(
         raise TypeError(f"bump_stops must be a BumpStops or None, got {type(bump_stops).__name__}")
     if bump_stops is not None and tire_contact == "linear":
         raise ValueError("bump_stops need tire_contact='unilateral' (the linear model has none)")
+    nonlinear = dampers is not None or springs is not None
+    if nonlinear and tire_contact == "linear":
+        raise ValueError("dampers and springs need tire_contact='unilateral' (Newton-Raphson)")
+    if nonlinear:
+        shocks, linear_K, linear_C = car_shock_links(params, dampers, springs)
     profile = road_profile(road_class, speed, duration, dt, seed=seed)
     z, z_rate = wheel_inputs(profile, params.wheelbase)
     M, C, K = matrices(params)
@@ -182,6 +197,9 @@ def simulate(
         structure_K, structure_C = K.copy(), C.copy()
         structure_K[wheels, wheels] -= kt
         structure_C[wheels, wheels] -= ct
+        if nonlinear:  # the links carry the suspension springs and dampers instead
+            structure_K -= linear_K
+            structure_C -= linear_C
         u, v, a, force = newmark_contact(
             M,
             structure_C,
@@ -196,6 +214,7 @@ def simulate(
             stop_rows=_links(params)[0][1:],
             stops=bump_stops,
             method=method,
+            shocks=shocks if nonlinear else None,
         )
     return SimulationResult(
         profile.t,

@@ -16,6 +16,13 @@ its exact tangent (the effective stiffness of the current set) then moves from s
 to set until the residual and the increment are below tolerance; the effective
 stiffness of each set is factorised once and cached.
 
+Nonlinear springs and dampers (:mod:`bajanb.shocks`, passed as ``shocks``) are
+piecewise linear too: on each segment of their tables the link force is linear,
+so a segment is one more regime, and the same Newton-Raphson moves from regime to
+regime with the exact tangent (each link adds (MR^2 k + c1 MR^2 c) r r^T, k and c
+its segment's slopes). Only the textbook loop treats them so far: with ``shocks``,
+``method="fast"`` runs the textbook loop.
+
 Two implementations give the same steps (to rounding):
 
 - ``method="textbook"``: that Newton-Raphson loop, one step at a time.
@@ -47,6 +54,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .modal import check_definite, check_symmetric
+from .shocks import Damper, ShockLinks, Spring
 
 
 @dataclass(frozen=True)
@@ -101,6 +109,8 @@ class _Problem(NamedTuple):
     high: float  # extension, m
     tolerance: float
     max_iterations: int
+    external: np.ndarray  # (n,) constant load (gravity in a drop test), N
+    shocks: ShockLinks | None  # nonlinear springs and dampers on links, or None
 
 
 def newmark_contact(
@@ -123,11 +133,14 @@ def newmark_contact(
     tolerance=1e-10,
     max_iterations=30,
     method="fast",
+    shocks=None,
+    external_load=None,
 ):
     """Newmark integration with unilateral tires and optional bump stops.
 
-    Solves M a + C v + K u = f_tire(u, v, t) + f_stop(u), u from static equilibrium,
-    with Newton-Raphson at each step (see the module docstring).
+    Solves M a + C v + K u = f_tire(u, v, t) + f_stop(u) + f_shock(u, v) + f_ext,
+    u from static equilibrium, with Newton-Raphson at each step (see the module
+    docstring).
 
     Parameters
     ----------
@@ -162,7 +175,14 @@ def newmark_contact(
         Newton-Raphson loop (module docstring). They take the same steps to
         rounding: 1e-11 relative over half a second of class H, 1e-11 over 10 s of
         class E. Over longer rough runs the two part, as any two roundings do
-        (module docstring).
+        (module docstring). With `shocks` the textbook loop runs either way: the
+        event-driven path does not treat the springs' and dampers' table segments as
+        regimes yet.
+    shocks : ShockLinks, optional
+        Nonlinear springs and dampers on links (their linear parts must not be in
+        `K` and `C`); each table segment is one more regime of the Newton iteration.
+    external_load : ndarray, shape (n,), optional
+        A constant load in N (gravity in a drop test); zero by default.
 
     Returns
     -------
@@ -226,6 +246,11 @@ def newmark_contact(
     if not (np.all(np.isfinite(z)) and np.all(np.isfinite(z_rate))):
         raise ValueError("z and z_rate must be finite")
     rows = np.zeros((0, n)) if stop_rows is None or stops is None else np.asarray(stop_rows, float)
+    external = np.zeros(n) if external_load is None else np.asarray(external_load, dtype=float)
+    if external.shape != (n,) or not np.all(np.isfinite(external)):
+        raise ValueError(f"external_load must be finite with shape ({n},)")
+    if shocks is not None:
+        shocks = _check_shocks(shocks, n)
     problem = _Problem(
         M=M,
         C=C,
@@ -245,6 +270,8 @@ def newmark_contact(
         high=0.0 if stops is None else stops.extension,
         tolerance=tolerance,
         max_iterations=max_iterations,
+        external=external,
+        shocks=shocks,
     )
     steps = z.shape[0]
     state = np.zeros((steps, 3 * n))  # rows (u, v, a); the results are views into it
@@ -256,8 +283,10 @@ def newmark_contact(
         state[0, part * n : (part + 1) * n] = value
     u0, v0 = state[0, :n], state[0, n : 2 * n]
     force[0], contact, load, stop_state = _forces(problem, 0, u0, v0)
+    shock_load = _shock_forces(problem, u0, v0)[0]
+    load = load + shock_load
     state[0, 2 * n :] = np.linalg.solve(M, load - C @ v0 - K @ u0)  # equilibrium at t = 0
-    if method == "textbook":
+    if method == "textbook" or shocks is not None:
         _newton(problem, state, force, 0, contact, stop_state)
     else:
         _event_driven(problem, state, force, contact, stop_state)
@@ -279,14 +308,108 @@ def _history(p):
     return np.hstack([c0 * M + c1 * C, c2 * M + c4 * C, c3 * M + c5 * C])
 
 
-def _inverse(p, contact, stop_state):
+def _inverse(p, contact, stop_state, regime=None):
     """Inverse effective stiffness (the exact Newton tangent) of one contact/stop set."""
     c0, c1 = _constants(p.dt, p.beta, p.gamma)[:2]
     effective = p.K + c0 * p.M + c1 * p.C
     effective[p.tire_dof, p.tire_dof] += contact * (p.kt + c1 * p.ct)
     engaged = p.rows[stop_state != 0]
     effective += p.stop_k * engaged.T @ engaged
+    if p.shocks is not None:
+        stiffness, damping = _shock_tangents(p, regime)
+        rows = p.shocks.rows
+        effective += rows.T @ ((stiffness + c1 * damping)[:, None] * rows)
     return np.linalg.inv(effective)
+
+
+def _check_shocks(shocks, n):
+    if not isinstance(shocks, ShockLinks):
+        raise TypeError(f"shocks must be a ShockLinks, got {type(shocks).__name__}")
+    rows = np.asarray(shocks.rows, dtype=float)
+    count = rows.shape[0] if rows.ndim == 2 else -1
+    if rows.ndim != 2 or rows.shape[1] != n:
+        raise ValueError(f"shocks.rows must have shape (L, {n}), got {rows.shape}")
+    if len(shocks.springs) != count or len(shocks.dampers) != count:
+        raise ValueError(f"shocks needs one spring and one damper per row ({count})")
+    for spring, damper in zip(shocks.springs, shocks.dampers, strict=True):
+        if not isinstance(spring, Spring) or not isinstance(damper, Damper):
+            raise TypeError("shocks.springs must hold Spring and shocks.dampers Damper objects")
+    travel = np.asarray(shocks.spring_travel, dtype=float)
+    static = np.asarray(shocks.static_force, dtype=float)
+    if travel.shape != (count,) or static.shape != (count,):
+        raise ValueError(f"shocks.spring_travel and shocks.static_force must have shape ({count},)")
+    return ShockLinks(rows, tuple(shocks.springs), tuple(shocks.dampers), travel, static)
+
+
+def _shock_motion(p, u, v):
+    """Spring travels x (m) and damper shaft velocities w (m/s, bump +) of the links."""
+    shocks = p.shocks
+    spring_ratio = np.array([spring.motion_ratio for spring in shocks.springs])
+    damper_ratio = np.array([damper.motion_ratio for damper in shocks.dampers])
+    travel = shocks.spring_travel - spring_ratio * (shocks.rows @ u)
+    velocity = -damper_ratio * (shocks.rows @ v)
+    return travel, velocity, spring_ratio, damper_ratio
+
+
+def _shock_forces(p, u, v):
+    """Load of the nonlinear links on the DoF (N) and their regime (table segments)."""
+    if p.shocks is None:
+        return np.zeros(u.shape), np.zeros(0, dtype=np.int32)
+    travel, velocity, spring_ratio, damper_ratio = _shock_motion(p, u, v)
+    springs, dampers = p.shocks.springs, p.shocks.dampers
+    spring_force = np.array([s.force(x) for s, x in zip(springs, travel, strict=True)])
+    damper_force = np.array([d.force(w) for d, w in zip(dampers, velocity, strict=True)])
+    link = spring_ratio * spring_force - p.shocks.static_force + damper_ratio * damper_force
+    regime = [s.segment(x) for s, x in zip(springs, travel, strict=True)]
+    regime += [d.segment(w) for d, w in zip(dampers, velocity, strict=True)]
+    return p.shocks.rows.T @ link, np.array(regime, dtype=np.int32)
+
+
+def _shock_tangents(p, regime):
+    """Wheel-side tangent stiffness (N/m) and damping (N s/m) of each link in a regime."""
+    springs, dampers = p.shocks.springs, p.shocks.dampers
+    count = len(springs)
+    stiffness = np.array(
+        [s.slopes[i] * s.motion_ratio**2 for s, i in zip(springs, regime[:count], strict=True)]
+    )
+    damping = np.array(
+        [d.slopes[i] * d.motion_ratio**2 for d, i in zip(dampers, regime[count:], strict=True)]
+    )
+    return stiffness, damping
+
+
+def _shock_constant(p, regime, moving):
+    """The links' load in a regime that does not depend on u[j+1] (N).
+
+    On its segments F_s(x) = k x + b and F_d(w) = c w + e, and w = -MR r (c1 u[j+1] -
+    moving) by Newmark, so the link load is this constant minus the tangent times u[j+1].
+    """
+    shocks = p.shocks
+    count = len(shocks.springs)
+    link = -shocks.static_force.copy()
+    for i, (spring, damper) in enumerate(zip(shocks.springs, shocks.dampers, strict=True)):
+        k, b = spring.slopes[regime[i]], spring.intercepts[regime[i]]
+        c, e = damper.slopes[regime[count + i]], damper.intercepts[regime[count + i]]
+        ms, md = spring.motion_ratio, damper.motion_ratio
+        link[i] += (
+            ms * (k * shocks.spring_travel[i] + b) + md * e + md**2 * c * (shocks.rows[i] @ moving)
+        )
+    return shocks.rows.T @ link
+
+
+def _describe(p, contact, stop_state, regime):
+    """The regime of a step in words, for error messages."""
+    wheels = [i for i, touching in enumerate(np.asarray(contact) > 0) if touching]
+    text = f"tires in contact {wheels} (of {p.tire_dof.size})"
+    if p.rows.shape[0]:
+        text += f", bump stops engaged {np.nonzero(stop_state)[0].tolist()}"
+    if p.shocks is not None:
+        count = len(p.shocks.springs)
+        text += (
+            f", spring table segments {np.asarray(regime[:count]).tolist()}, "
+            f"damper table segments {np.asarray(regime[count:]).tolist()}"
+        )
+    return text
 
 
 def _stop_state(p, stretch):
@@ -316,22 +439,25 @@ def _forces(p, j, u, v):
     return np.maximum(raw, 0.0), (raw > 0).astype(float), load, stop_state
 
 
-def _newton(p, state, force, start, contact, stop_state, end=None):
+def _newton(p, state, force, start, contact, stop_state, end=None, regime=None):
     """The textbook loop: Newton-Raphson at every step from `start` to `end`, in place.
 
     Fills state[start + 1 : end + 1] (to the last step by default) and returns the
     contact and stop sets of the last step.
     """
+    if regime is None:
+        n = p.M.shape[0]
+        regime = _shock_forces(p, state[start, :n], state[start, n : 2 * n])[1]
     n = p.M.shape[0]
     c0, c1, c2, c3, c4, c5 = _constants(p.dt, p.beta, p.gamma)
     history = _history(p)
     structure = np.hstack([p.M, p.C, p.K])  # residual: [M C K] [a; v; u] - load
     cache = {}
 
-    def inverse(contact, stop_state):
-        key = (contact.tobytes(), stop_state.tobytes())
+    def inverse(contact, stop_state, regime):
+        key = (contact.tobytes(), stop_state.tobytes(), regime.tobytes())
         if key not in cache:
-            cache[key] = _inverse(p, contact, stop_state)
+            cache[key] = _inverse(p, contact, stop_state, regime)
         return cache[key]
 
     load_scale = max(float(np.abs(p.preload).max()), 1.0)
@@ -339,7 +465,8 @@ def _newton(p, state, force, start, contact, stop_state, end=None):
         un, vn, an = state[j, :n], state[j, n : 2 * n], state[j, 2 * n :]
         base = history @ state[j]
         # v[j+1] = c1 u[j+1] - moving, with `moving` known from step j
-        moving = (c1 * un + c4 * vn + c5 * an)[p.tire_dof]
+        moving_all = c1 * un + c4 * vn + c5 * an
+        moving = moving_all[p.tire_dof]
         road = p.preload + p.kt * p.z[j + 1] + p.ct * (p.z_rate[j + 1] + moving)
         # Newton-Raphson from the last step's contact/stop set; the residual is piecewise
         # linear, so a step that keeps its set lands on a zero residual
@@ -347,13 +474,18 @@ def _newton(p, state, force, start, contact, stop_state, end=None):
             constant = np.zeros(n)  # the set's tire and stop loads that do not depend on u[j+1]
             constant[p.tire_dof] = contact * road - p.preload
             constant += p.stop_k * p.rows.T @ _stop_limits(p, stop_state)
-            guess = inverse(contact, stop_state) @ (base + constant)
+            constant += p.external
+            if p.shocks is not None:
+                constant += _shock_constant(p, regime, moving_all)
+            guess = inverse(contact, stop_state, regime) @ (base + constant)
             acc = c0 * (guess - un) - c2 * vn - c3 * an
             vel = vn + p.dt * ((1 - p.gamma) * an + p.gamma * acc)
             tires, new_contact, load, new_state = _forces(p, j + 1, guess, vel)
-            residual = structure @ np.concatenate([acc, vel, guess]) - load
-            increment = inverse(new_contact, new_state) @ residual
-            contact, stop_state = new_contact, new_state
+            shock_load, new_regime = _shock_forces(p, guess, vel)
+            residual = structure @ np.concatenate([acc, vel, guess]) - load - shock_load
+            residual -= p.external
+            increment = inverse(new_contact, new_state, new_regime) @ residual
+            contact, stop_state, regime = new_contact, new_state, new_regime
             # the residual against the largest force of the step's equation (its rounding
             # floor), the increment against the largest displacement
             force_scale = max(load_scale, float(np.abs(base).max()))
@@ -364,7 +496,8 @@ def _newton(p, state, force, start, contact, stop_state, end=None):
         else:
             raise ConvergenceError(
                 f"Newton-Raphson did not converge at step {j + 1} (t = {(j + 1) * p.dt:.6g} s) "
-                f"after {p.max_iterations} iterations: residual {np.abs(residual).max():.3g} N"
+                f"after {p.max_iterations} iterations: residual {np.abs(residual).max():.3g} N; "
+                f"last regime: {_describe(p, contact, stop_state, regime)}"
             )
         state[j + 1, :n], state[j + 1, n : 2 * n], state[j + 1, 2 * n :] = guess, vel, acc
         force[j + 1] = tires
@@ -389,6 +522,7 @@ def _affine_step(p, contact, stop_state):
     moving = np.hstack([c1 * eye, c4 * eye, c5 * eye])[p.tire_dof]  # (w, 3n)
     constant = on_tires @ p.preload - eye[:, p.tire_dof] @ p.preload
     constant += p.stop_k * p.rows.T @ _stop_limits(p, stop_state)
+    constant += p.external
     # u[j+1] = inverse (history x + touching tires' k_t z + c_t (dz/dt + moving x) + constant)
     A_u = inverse @ (_history(p) + on_tires @ (p.ct[:, None] * moving))
     B_u = inverse @ np.hstack([on_tires * p.kt, on_tires * p.ct, constant[:, None]])
@@ -449,6 +583,7 @@ def _event_driven(p, state, force, contact, stop_state):
             # the textbook's residual and increment tests on every kept step
             residual = out[:kept, w + s : w + s + n].copy()
             residual[:, p.tire_dof] -= np.maximum(raw[:kept], 0.0) - p.preload
+            residual -= p.external
             if s:  # an engaged stop pushes back on its excess over the limit
                 excess = (stretch[:kept] - _stop_limits(p, stop_state)) * (stop_state != 0)
                 residual += p.stop_k * excess @ p.rows
