@@ -8,7 +8,9 @@ Modules, one physical concept each: :mod:`bajanb.road` (ISO 8608 road, Eqs. 1-6)
 :mod:`bajanb.design` (suspension sweeps), :mod:`bajanb.wheelhop` (unilateral tires),
 :mod:`bajanb.course` and :mod:`bajanb.endurance` (lap courses, streamed long runs),
 :mod:`bajanb.explorer` and :mod:`bajanb.plots` (the notebooks' figures), :mod:`bajanb.paper`
-(the paper's printed tables), :mod:`bajanb.exercises` (checks for the exercises).
+(the paper's printed tables), :mod:`bajanb.exercises` (checks for the exercises),
+:mod:`bajanb.obstacles` (jumps, logs, steps and tire enveloping), :mod:`bajanb.shocks`
+(nonlinear dampers and springs), :mod:`bajanb.droptest` (the drop test).
 
 Every submodule is imported here, so ``bajanb.<module>`` is always that module; no name
 re-exported below is also the name of a module.
@@ -18,15 +20,18 @@ from . import (  # noqa: F401  (bajanb.<module> is always that module)
     comfort,
     course,
     design,
+    droptest,
     endurance,
     exercises,
     explorer,
     fullcar,
     integration,
     modal,
+    obstacles,
     paper,
     plots,
     road,
+    shocks,
     simulation,
     spectral,
     wheelhop,
@@ -42,7 +47,8 @@ from .comfort import (
     weight,
     weighting_response,
 )
-from .course import BAJA_ENDURANCE_LAP, Course, Section
+from .course import BAJA_ENDURANCE_LAP, BAJA_ENDURANCE_LAP_WITH_OBSTACLES, Course, Section
+from .droptest import DropTestResult, drop_test
 from .endurance import RideStatistics, ride_statistics
 from .fullcar import (
     BAJA,
@@ -58,6 +64,7 @@ from .fullcar import (
 )
 from .integration import newmark, newmark_recurrence, newmark_textbook
 from .modal import Modes, free_vibration, modal_analysis
+from .obstacles import Bump, Jump, Log, Pothole, Step
 from .road import (
     CLASS_BOUNDS,
     CLASSES,
@@ -70,6 +77,7 @@ from .road import (
     temporal_psd,
     wheel_inputs,
 )
+from .shocks import Damper, Spring
 from .simulation import SimulationResult, dof_index, simulate
 from .spectral import (
     acceleration_rms,
@@ -83,6 +91,16 @@ from .wheelhop import BumpStops, ConvergenceError
 __version__ = "0.1.0"
 
 __all__ = [
+    "BAJA_ENDURANCE_LAP_WITH_OBSTACLES",
+    "Bump",
+    "Damper",
+    "DropTestResult",
+    "Jump",
+    "Log",
+    "Pothole",
+    "Spring",
+    "Step",
+    "drop_test",
     "BAJA",
     "BumpStops",
     "ConvergenceError",

@@ -437,7 +437,6 @@ def car_shock_links(params, dampers=None, springs=None, at_static=True, gravity=
             [s.motion_ratio * s.force(x) for s, x in zip(corner_springs, travel, strict=True)]
         )
     else:
-        travel = np.zeros(4)
-        static = np.array([s.motion_ratio * s.force(0.0) for s in corner_springs])
+        travel, static = np.zeros(4), np.zeros(4)
     links = ShockLinks(rows, corner_springs, corner_dampers, travel, static)
     return links, rows.T @ (stiffness[:, None] * rows), rows.T @ (damping[:, None] * rows)

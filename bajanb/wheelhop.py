@@ -105,11 +105,12 @@ class _Problem(NamedTuple):
     z_rate: np.ndarray  # (T, w) m/s
     rows: np.ndarray  # (s, n) link stretches from u (s = 0 without stops)
     stop_k: float  # N/m
-    low: float  # -compression, m
-    high: float  # extension, m
+    low: float | np.ndarray  # -compression (from the stop reference), m
+    high: float | np.ndarray  # extension, m
     tolerance: float
     max_iterations: int
     external: np.ndarray  # (n,) constant load (gravity in a drop test), N
+    penetration: bool  # contact="penetration": a tire pushes only while compressed
     shocks: ShockLinks | None  # nonlinear springs and dampers on links, or None
 
 
@@ -135,6 +136,8 @@ def newmark_contact(
     method="fast",
     shocks=None,
     external_load=None,
+    stop_reference=None,
+    contact="force",
 ):
     """Newmark integration with unilateral tires and optional bump stops.
 
@@ -183,6 +186,14 @@ def newmark_contact(
         `K` and `C`); each table segment is one more regime of the Newton iteration.
     external_load : ndarray, shape (n,), optional
         A constant load in N (gravity in a drop test); zero by default.
+    stop_reference : ndarray, shape (s,), optional
+        Link stretch in m from which each stop's compression and extension are
+        counted (the static ride position when u = 0 is not it); zero by default.
+    contact : {"force", "penetration"}, optional
+        "force" (the module's law): a tire touches while its spring and damper
+        force is positive, so a wheel coming down fast meets the ground c_t |v| / k_t
+        early. "penetration": also only while the tire is compressed, F_static +
+        k_t (z - u) > 0 (a tire in the air never pushes), as a drop test needs.
 
     Returns
     -------
@@ -224,6 +235,8 @@ def newmark_contact(
     """
     if method not in ("fast", "textbook"):
         raise ValueError(f"method must be 'fast' or 'textbook', got {method!r}")
+    if contact not in ("force", "penetration"):
+        raise ValueError(f"contact must be 'force' or 'penetration', got {contact!r}")
     M = check_symmetric("M", M)
     n = M.shape[0]
     C = check_symmetric("C", C, n)
@@ -251,6 +264,11 @@ def newmark_contact(
         raise ValueError(f"external_load must be finite with shape ({n},)")
     if shocks is not None:
         shocks = _check_shocks(shocks, n)
+    reference = 0.0
+    if stop_reference is not None:
+        reference = np.asarray(stop_reference, dtype=float)
+        if reference.shape != (rows.shape[0],) or not np.all(np.isfinite(reference)):
+            raise ValueError(f"stop_reference must be finite with shape ({rows.shape[0]},)")
     problem = _Problem(
         M=M,
         C=C,
@@ -266,12 +284,13 @@ def newmark_contact(
         z_rate=z_rate,
         rows=rows,
         stop_k=0.0 if stops is None else float(stops.stiffness),
-        low=0.0 if stops is None else -stops.compression,
-        high=0.0 if stops is None else stops.extension,
+        low=0.0 if stops is None else reference - stops.compression,
+        high=0.0 if stops is None else reference + stops.extension,
         tolerance=tolerance,
         max_iterations=max_iterations,
         external=external,
         shocks=shocks,
+        penetration=contact == "penetration",
     )
     steps = z.shape[0]
     state = np.zeros((steps, 3 * n))  # rows (u, v, a); the results are views into it
@@ -284,7 +303,7 @@ def newmark_contact(
     u0, v0 = state[0, :n], state[0, n : 2 * n]
     force[0], contact, load, stop_state = _forces(problem, 0, u0, v0)
     shock_load = _shock_forces(problem, u0, v0)[0]
-    load = load + shock_load
+    load = load + shock_load + problem.external
     state[0, 2 * n :] = np.linalg.solve(M, load - C @ v0 - K @ u0)  # equilibrium at t = 0
     if method == "textbook" or shocks is not None:
         _newton(problem, state, force, 0, contact, stop_state)
@@ -422,6 +441,11 @@ def _stop_limits(p, stop_state):
     return np.where(stop_state > 0, p.high, np.where(stop_state < 0, p.low, 0.0))
 
 
+def _gate(raw, spring):
+    """contact="penetration": no tire force where the tire is not compressed (spring <= 0)."""
+    return np.where(spring > 0, raw, np.minimum(raw, 0.0))
+
+
 def _forces(p, j, u, v):
     """Tire forces (>= 0), contact set, load on the structure and stop set at t_j.
 
@@ -430,6 +454,8 @@ def _forces(p, j, u, v):
     raw = (
         p.preload + p.kt * (p.z[j] - u[..., p.tire_dof]) + p.ct * (p.z_rate[j] - v[..., p.tire_dof])
     )
+    if p.penetration:
+        raw = _gate(raw, p.preload + p.kt * (p.z[j] - u[..., p.tire_dof]))
     load = np.zeros(u.shape)
     load[..., p.tire_dof] = np.maximum(raw, 0.0) - p.preload
     stretch = u @ p.rows.T
@@ -572,6 +598,9 @@ def _event_driven(p, state, force, contact, stop_state):
             reach *= 2
         out = x @ readout
         raw = out[:, :w] + from_road[j + 1 : j + 1 + size, :w]
+        if p.penetration:
+            spring = p.preload + p.kt * (p.z[j + 1 : j + 1 + size] - x[:, p.tire_dof])
+            raw = _gate(raw, spring)
         wrong = np.any((raw > 0) != contact, axis=1)
         if s:
             stretch = out[:, w : w + s]
