@@ -305,3 +305,73 @@ def drop_test(
         stop_reference,
         float(gravity),
     )
+
+
+def bottom_out_height(
+    travel=0.10,
+    params=BAJA,
+    dampers=None,
+    springs=None,
+    highest=2.0,
+    tolerance=0.005,
+    dt=2e-4,
+    gravity=GRAVITY,
+):
+    """Lowest drop height at which a suspension uses `travel` of bump travel, by bisection.
+
+    The drop (:func:`drop_test`, no bump stops) compresses the suspension from the
+    static ride position by a peak that rises with the height; this is the height at
+    which the largest corner's peak reaches `travel` (the bump stop's point: the car
+    bottoms out from there).
+
+    Parameters
+    ----------
+    travel : float, optional
+        Bump travel from the static ride position in m, > 0 (10 cm as ``BumpStops()``).
+    params : FullCarParameters, optional
+    dampers, springs : optional
+        As in :func:`drop_test`.
+    highest : float, optional
+        Upper end of the search in m.
+    tolerance : float, optional
+        Width of the final bracket in m.
+    dt : float, optional
+        Time step of the drops in s.
+    gravity : float, optional
+
+    Returns
+    -------
+    float
+        Height in m (the bracket's middle), or 0.0 if the static car already uses it.
+
+    Raises
+    ------
+    ValueError
+        If even `highest` does not use the travel.
+
+    Examples
+    --------
+    >>> h = bottom_out_height(0.10)
+    >>> peak = drop_test(height=h + 0.01, duration=0.5 + math.sqrt(2 * h / GRAVITY)).compression
+    >>> bool(peak.max() > 0.10)
+    True
+    """
+    if not (isinstance(travel, (int, float)) and math.isfinite(travel) and travel > 0):
+        raise ValueError(f"travel must be finite and > 0 m, got {travel!r}")
+    if not (isinstance(highest, (int, float)) and math.isfinite(highest) and highest > 0):
+        raise ValueError(f"highest must be finite and > 0 m, got {highest!r}")
+
+    def peak(height):
+        duration = 0.5 + math.sqrt(2 * height / gravity)
+        result = drop_test(params, height, duration, dt, None, dampers, springs, gravity)
+        return float(result.compression.max())
+
+    if peak(highest) < travel:
+        raise ValueError(f"a drop from highest={highest} m does not use travel={travel} m")
+    low, high = 0.0, float(highest)
+    if peak(low) >= travel:
+        return 0.0
+    while high - low > tolerance:
+        middle = (low + high) / 2
+        low, high = (middle, high) if peak(middle) < travel else (low, middle)
+    return (low + high) / 2

@@ -7,6 +7,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .course import Course, course_road, course_wheel_inputs
 from .fullcar import (
     BAJA,
     DOF_NAMES,
@@ -229,4 +230,115 @@ def simulate(
         profile.dt,
         force,
         tire_contact,
+    )
+
+
+def simulate_course(
+    course,
+    duration,
+    dt=1e-3,
+    params=BAJA,
+    seed=0,
+    start=0.0,
+    method="fast",
+    bump_stops=None,
+    dampers=None,
+    springs=None,
+    enveloping="moving_average",
+    contact_length=0.2,
+):
+    """Response of the full car with unilateral tires driving a stretch of a lap course.
+
+    The road is :func:`bajanb.course.course_road` (random sections plus their
+    obstacles, enveloped), read under the four wheels from time `start` on
+    (:func:`bajanb.course.course_wheel_inputs`). The car starts at rest in the linear
+    static equilibrium on the road under its wheels at `start`, then Newmark with
+    Newton-Raphson (:func:`bajanb.wheelhop.newmark_contact`) lets the wheels leave
+    the ground, as over a jump.
+
+    Parameters
+    ----------
+    course : Course
+    duration : float
+        Simulated time in s.
+    dt : float, optional
+        Time step in s.
+    params : FullCarParameters, optional
+    seed : int, optional
+        Road seed.
+    start : float, optional
+        Time on the lap (s) at which the stretch starts; start a few seconds before an
+        obstacle to let the start settle.
+    method : {"fast", "textbook"}, optional
+    bump_stops, dampers, springs : optional
+        As in :func:`simulate`.
+    enveloping, contact_length : optional
+        Tire enveloping of the obstacles, as in :func:`bajanb.course.course_road`.
+
+    Returns
+    -------
+    SimulationResult
+        With ``t`` from `start`, ``road_class`` the course and ``speed`` the mean speed
+        over the stretch (m/s).
+
+    Examples
+    --------
+    A 10 cm bump at 5 m/s across both tracks lifts the front wheels as it passes:
+
+    >>> from bajanb.course import Course, Section
+    >>> from bajanb.obstacles import Bump
+    >>> lap = Course((Section("bump", "A", 30.0, 5.0, obstacles=(Bump(0.1, 0.5, 10.0),)),))
+    >>> r = simulate_course(lap, duration=3.0)
+    >>> bool(r.u[:, 4].max() > 0.05 and np.all(r.tire_force >= 0))
+    True
+    """
+    if not isinstance(course, Course):
+        raise TypeError(f"course must be a Course, got {type(course).__name__}")
+    if not isinstance(params, FullCarParameters):
+        raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
+    for name, value in (("duration", duration), ("dt", dt)):
+        if not (isinstance(value, (int, float)) and np.isfinite(value) and value > 0):
+            raise ValueError(f"{name} must be finite and > 0 s, got {value!r}")
+    if not (isinstance(start, (int, float)) and np.isfinite(start) and start >= 0):
+        raise ValueError(f"start must be finite and >= 0 s, got {start!r}")
+    if 2.83 * course.top_speed >= 1 / (2 * dt):
+        raise ValueError(
+            f"dt is too coarse for the road: use dt < {1 / (2 * 2.83 * course.top_speed):.4g} s"
+        )
+    road = course_road(course, seed, enveloping=enveloping, contact_length=contact_length)
+    steps = round(duration / dt)
+    t = start + np.arange(steps) * dt
+    z, z_rate, x = course_wheel_inputs(road, t, params.wheelbase)
+    M, C, K = matrices(params)
+    u0 = np.linalg.solve(K, road_forces(params, z[:1], np.zeros((1, 4)))[0])
+    kt, ct = tire_stiffness(params), tire_damping(params)
+    wheels = np.arange(4, 8)
+    structure_K, structure_C = K.copy(), C.copy()
+    structure_K[wheels, wheels] -= kt
+    structure_C[wheels, wheels] -= ct
+    shocks = None
+    if dampers is not None or springs is not None:
+        shocks, linear_K, linear_C = car_shock_links(params, dampers, springs)
+        structure_K -= linear_K
+        structure_C -= linear_C
+    u, v, a, force = newmark_contact(
+        M,
+        structure_C,
+        structure_K,
+        dt,
+        wheels,
+        kt,
+        ct,
+        static_wheel_loads(params),
+        z,
+        z_rate,
+        u0=u0,
+        stop_rows=_links(params)[0][1:],
+        stops=bump_stops,
+        method=method,
+        shocks=shocks,
+    )
+    speed = float((x[-1] - x[0]) / max(t[-1] - t[0], dt))
+    return SimulationResult(
+        t, u, v, a, z, z_rate, params, course, speed, float(dt), force, "unilateral"
     )

@@ -111,6 +111,7 @@ class _Problem(NamedTuple):
     max_iterations: int
     external: np.ndarray  # (n,) constant load (gravity in a drop test), N
     penetration: bool  # contact="penetration": a tire pushes only while compressed
+    tables: object  # _Tables of `shocks`, or None
     shocks: ShockLinks | None  # nonlinear springs and dampers on links, or None
 
 
@@ -291,6 +292,7 @@ def newmark_contact(
         external=external,
         shocks=shocks,
         penetration=contact == "penetration",
+        tables=None if shocks is None else _stack_tables(shocks),
     )
     steps = z.shape[0]
     state = np.zeros((steps, 3 * n))  # rows (u, v, a); the results are views into it
@@ -360,41 +362,57 @@ def _check_shocks(shocks, n):
     return ShockLinks(rows, tuple(shocks.springs), tuple(shocks.dampers), travel, static)
 
 
-def _shock_motion(p, u, v):
-    """Spring travels x (m) and damper shaft velocities w (m/s, bump +) of the links."""
-    shocks = p.shocks
-    spring_ratio = np.array([spring.motion_ratio for spring in shocks.springs])
-    damper_ratio = np.array([damper.motion_ratio for damper in shocks.dampers])
-    travel = shocks.spring_travel - spring_ratio * (shocks.rows @ u)
-    velocity = -damper_ratio * (shocks.rows @ v)
-    return travel, velocity, spring_ratio, damper_ratio
+class _Tables(NamedTuple):
+    """The springs' then the dampers' tables of the links, stacked and padded (internal)."""
+
+    breaks: np.ndarray  # (2L, m) table points, padded with +inf
+    slopes: np.ndarray  # (2L, m - 1) per segment, padded with 0
+    intercepts: np.ndarray  # (2L, m - 1)
+    last: np.ndarray  # (2L,) index of each table's last segment
+    ratio: np.ndarray  # (2L,) motion ratios
+
+
+def _stack_tables(shocks):
+    tables = tuple(shocks.springs) + tuple(shocks.dampers)
+    width = max(t.x.size for t in tables)
+    breaks = np.full((len(tables), width), np.inf)
+    slopes = np.zeros((len(tables), width - 1))
+    intercepts = np.zeros((len(tables), width - 1))
+    for i, table in enumerate(tables):
+        breaks[i, : table.x.size] = table.x
+        slopes[i, : table.slopes.size] = table.slopes
+        intercepts[i, : table.intercepts.size] = table.intercepts
+    last = np.array([t.x.size - 2 for t in tables])
+    ratio = np.array([t.motion_ratio for t in tables])
+    return _Tables(breaks, slopes, intercepts, last, ratio)
 
 
 def _shock_forces(p, u, v):
-    """Load of the nonlinear links on the DoF (N) and their regime (table segments)."""
+    """Load of the nonlinear links on the DoF (N) and their regime (table segments).
+
+    The regime holds each spring's segment, then each damper's.
+    """
     if p.shocks is None:
         return np.zeros(u.shape), np.zeros(0, dtype=np.int32)
-    travel, velocity, spring_ratio, damper_ratio = _shock_motion(p, u, v)
-    springs, dampers = p.shocks.springs, p.shocks.dampers
-    spring_force = np.array([s.force(x) for s, x in zip(springs, travel, strict=True)])
-    damper_force = np.array([d.force(w) for d, w in zip(dampers, velocity, strict=True)])
-    link = spring_ratio * spring_force - p.shocks.static_force + damper_ratio * damper_force
-    regime = [s.segment(x) for s, x in zip(springs, travel, strict=True)]
-    regime += [d.segment(w) for d, w in zip(dampers, velocity, strict=True)]
-    return p.shocks.rows.T @ link, np.array(regime, dtype=np.int32)
+    tables, rows = p.tables, p.shocks.rows
+    count = rows.shape[0]
+    # spring travels x (m, compression +) and damper shaft velocities w (m/s, bump +)
+    values = np.concatenate([p.shocks.spring_travel, np.zeros(count)])
+    values -= tables.ratio * np.concatenate([rows @ u, rows @ v])
+    regime = np.clip(np.sum(values[:, None] >= tables.breaks, axis=1) - 1, 0, tables.last)
+    every = np.arange(2 * count)
+    forces = tables.slopes[every, regime] * values + tables.intercepts[every, regime]
+    wheel = tables.ratio * forces  # at the wheel, N
+    link = wheel[:count] + wheel[count:] - p.shocks.static_force
+    return rows.T @ link, regime.astype(np.int32)
 
 
 def _shock_tangents(p, regime):
     """Wheel-side tangent stiffness (N/m) and damping (N s/m) of each link in a regime."""
-    springs, dampers = p.shocks.springs, p.shocks.dampers
-    count = len(springs)
-    stiffness = np.array(
-        [s.slopes[i] * s.motion_ratio**2 for s, i in zip(springs, regime[:count], strict=True)]
-    )
-    damping = np.array(
-        [d.slopes[i] * d.motion_ratio**2 for d, i in zip(dampers, regime[count:], strict=True)]
-    )
-    return stiffness, damping
+    tables = p.tables
+    count = p.shocks.rows.shape[0]
+    tangent = tables.slopes[np.arange(2 * count), regime] * tables.ratio**2
+    return tangent[:count], tangent[count:]
 
 
 def _shock_constant(p, regime, moving):
@@ -403,17 +421,15 @@ def _shock_constant(p, regime, moving):
     On its segments F_s(x) = k x + b and F_d(w) = c w + e, and w = -MR r (c1 u[j+1] -
     moving) by Newmark, so the link load is this constant minus the tangent times u[j+1].
     """
-    shocks = p.shocks
-    count = len(shocks.springs)
-    link = -shocks.static_force.copy()
-    for i, (spring, damper) in enumerate(zip(shocks.springs, shocks.dampers, strict=True)):
-        k, b = spring.slopes[regime[i]], spring.intercepts[regime[i]]
-        c, e = damper.slopes[regime[count + i]], damper.intercepts[regime[count + i]]
-        ms, md = spring.motion_ratio, damper.motion_ratio
-        link[i] += (
-            ms * (k * shocks.spring_travel[i] + b) + md * e + md**2 * c * (shocks.rows[i] @ moving)
-        )
-    return shocks.rows.T @ link
+    tables, rows = p.tables, p.shocks.rows
+    count = rows.shape[0]
+    every = np.arange(2 * count)
+    slope, intercept = tables.slopes[every, regime], tables.intercepts[every, regime]
+    ratio = tables.ratio
+    spring = ratio[:count] * (slope[:count] * p.shocks.spring_travel + intercept[:count])
+    damper = ratio[count:] * intercept[count:]
+    damper += ratio[count:] ** 2 * slope[count:] * (rows @ moving)
+    return rows.T @ (spring + damper - p.shocks.static_force)
 
 
 def _describe(p, contact, stop_state, regime):
