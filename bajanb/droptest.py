@@ -192,7 +192,6 @@ def drop_test(
         Bump stops, compression counted from the static ride position.
     dampers, springs : (front, rear) pair of Damper / Spring, or None, optional
         Nonlinear shocks (:mod:`bajanb.shocks`); None keeps Table 2's linear ones.
-        With either, the textbook Newton-Raphson loop runs.
     gravity : float, optional
         m/s^2.
     method : {"fast", "textbook"}, optional

@@ -158,10 +158,10 @@ def simulate(
     dampers, springs : (front, rear) pair of Damper / Spring, or None, optional
         Nonlinear shock absorbers and springs of :mod:`bajanb.shocks`, one per axle
         (unilateral model only); None keeps Table 2's linear wheel rates. Either one
-        makes the suspension links nonlinear, solved by the textbook Newton-Raphson
-        Newmark whatever `method` says (:func:`bajanb.wheelhop.newmark_contact`);
-        ``Damper.linear(c)`` and ``Spring.linear(k)`` give the linear model's steps
-        to rounding.
+        makes the suspension links nonlinear, solved by the Newton-Raphson Newmark of
+        :func:`bajanb.wheelhop.newmark_contact` (either `method`: each table segment
+        is one more regime); ``Damper.linear(c)`` and ``Spring.linear(k)`` give the
+        linear model's steps to rounding.
 
     Returns
     -------

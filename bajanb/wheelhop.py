@@ -20,8 +20,10 @@ Nonlinear springs and dampers (:mod:`bajanb.shocks`, passed as ``shocks``) are
 piecewise linear too: on each segment of their tables the link force is linear,
 so a segment is one more regime, and the same Newton-Raphson moves from regime to
 regime with the exact tangent (each link adds (MR^2 k + c1 MR^2 c) r r^T, k and c
-its segment's slopes). Only the textbook loop treats them so far: with ``shocks``,
-``method="fast"`` runs the textbook loop.
+its segment's slopes). The fast path below treats a segment the same way: one more
+part of the set, whose change ends a block; a link may pass a table point by
+``TABLE_MARGIN`` (1e-9 m or m/s: a shaft at rest to rounding) before it changes
+segment there, which moves its force by at most 1e-9 times the change of slope.
 
 Two implementations give the same steps (to rounding):
 
@@ -179,9 +181,9 @@ def newmark_contact(
         Newton-Raphson loop (module docstring). They take the same steps to
         rounding: 1e-11 relative over half a second of class H, 1e-11 over 10 s of
         class E. Over longer rough runs the two part, as any two roundings do
-        (module docstring). With `shocks` the textbook loop runs either way: the
-        event-driven path does not treat the springs' and dampers' table segments as
-        regimes yet.
+        (module docstring). With `shocks` the table segments are part of the set in
+        both; the two agree to 1e-11 over 3 s of class E with a digressive damper and
+        a progressive spring.
     shocks : ShockLinks, optional
         Nonlinear springs and dampers on links (their linear parts must not be in
         `K` and `C`); each table segment is one more regime of the Newton iteration.
@@ -304,13 +306,13 @@ def newmark_contact(
         state[0, part * n : (part + 1) * n] = value
     u0, v0 = state[0, :n], state[0, n : 2 * n]
     force[0], contact, load, stop_state = _forces(problem, 0, u0, v0)
-    shock_load = _shock_forces(problem, u0, v0)[0]
+    shock_load, regime = _shock_forces(problem, u0, v0)
     load = load + shock_load + problem.external
     state[0, 2 * n :] = np.linalg.solve(M, load - C @ v0 - K @ u0)  # equilibrium at t = 0
-    if method == "textbook" or shocks is not None:
+    if method == "textbook":
         _newton(problem, state, force, 0, contact, stop_state)
     else:
-        _event_driven(problem, state, force, contact, stop_state)
+        _event_driven(problem, state, force, contact, stop_state, regime)
     return state[:, :n], state[:, n : 2 * n], state[:, 2 * n :], force
 
 
@@ -547,9 +549,10 @@ def _newton(p, state, force, start, contact, stop_state, end=None, regime=None):
 
 
 SHORTEST_BLOCK, LONGEST_BLOCK = 32, 1024  # steps; blocks double while the set holds
+TABLE_MARGIN = 1e-9  # m or m/s a link may pass a table point by and keep its segment
 
 
-def _affine_step(p, contact, stop_state):
+def _affine_step(p, contact, stop_state, regime=None):
     """The converged Newmark step of one contact/stop set as x[j+1] = A x[j] + B r[j+1].
 
     x = (u, v, a), shape (3n,); r = (z, dz/dt, 1), shape (2w + 1,). Returns the
@@ -558,7 +561,7 @@ def _affine_step(p, contact, stop_state):
     """
     n = p.M.shape[0]
     c0, c1, c2, c3, c4, c5 = _constants(p.dt, p.beta, p.gamma)
-    inverse = _inverse(p, contact, stop_state)
+    inverse = _inverse(p, contact, stop_state, regime)
     eye, zero = np.eye(n), np.zeros((n, n))
     on_tires = eye[:, p.tire_dof] * contact  # (n, w): the touching tires' columns
     moving = np.hstack([c1 * eye, c4 * eye, c5 * eye])[p.tire_dof]  # (w, 3n)
@@ -566,7 +569,13 @@ def _affine_step(p, contact, stop_state):
     constant += p.stop_k * p.rows.T @ _stop_limits(p, stop_state)
     constant += p.external
     # u[j+1] = inverse (history x + touching tires' k_t z + c_t (dz/dt + moving x) + constant)
-    A_u = inverse @ (_history(p) + on_tires @ (p.ct[:, None] * moving))
+    A_u = _history(p) + on_tires @ (p.ct[:, None] * moving)
+    if p.shocks is not None:  # the links' segments: their constant, and c MR^2 r.moving
+        constant += _shock_constant(p, regime, np.zeros(n))
+        rows = p.shocks.rows
+        gain = _shock_tangents(p, regime)[1]
+        A_u += rows.T @ (gain[:, None] * (rows @ np.hstack([c1 * eye, c4 * eye, c5 * eye])))
+    A_u = inverse @ A_u
     B_u = inverse @ np.hstack([on_tires * p.kt, on_tires * p.ct, constant[:, None]])
     # then the Newmark relations give a[j+1] and v[j+1]
     A_a = c0 * A_u - np.hstack([c0 * eye, c2 * eye, c3 * eye])
@@ -579,9 +588,10 @@ def _affine_step(p, contact, stop_state):
     return powers, B.T, inverse
 
 
-def _event_driven(p, state, force, contact, stop_state):
+def _event_driven(p, state, force, contact, stop_state, regime):
     """The fast path (module docstring): blocks of affine steps between set changes."""
     steps, n, w, s = state.shape[0], p.M.shape[0], p.tire_dof.size, p.rows.shape[0]
+    links = 0 if p.shocks is None else p.shocks.rows.shape[0]
     road = np.hstack([p.z, p.z_rate, np.ones((steps, 1))])  # r[j] = (z, dz/dt, 1)
     # one product per block gives, for every step: the raw tire forces and the link
     # stretches (which decide the set), the structure's [K C M] (u, v, a) (equilibrium)
@@ -590,6 +600,16 @@ def _event_driven(p, state, force, contact, stop_state):
     readout[p.tire_dof, np.arange(w)] = -p.kt
     readout[n + p.tire_dof, np.arange(w)] = -p.ct
     readout[:n, w:] = p.rows.T
+    if links:  # then the links' stretches and stretch rates (their table segments)
+        moves = np.zeros((3 * n, 2 * links))
+        moves[:n, :links], moves[n : 2 * n, links:] = p.shocks.rows.T, p.shocks.rows.T
+        readout = np.hstack([readout, moves])
+        link_base = np.concatenate([p.shocks.spring_travel, np.zeros(links)])
+        every = np.arange(2 * links)
+    at = w + s + 2 * links  # where the structure's [K C M] (u, v, a) starts
+    # sets a contradicting step may point to before the textbook loop takes it: table
+    # segments (one kink at a time) may need a few
+    retries = 1 if not links else max(min(4, p.max_iterations - 1), 1)
     readout = np.hstack([readout, np.vstack([p.K, p.C, p.M]), _history(p).T])
     from_road = np.zeros((steps, w + s))  # the road's part of the raw tire forces
     from_road[:, :w] = p.preload + p.kt * p.z + p.ct * p.z_rate
@@ -598,9 +618,9 @@ def _event_driven(p, state, force, contact, stop_state):
     contact = contact > 0
     j, length, tries = 0, SHORTEST_BLOCK, 0
     while j < steps - 1:
-        key = (contact.tobytes(), stop_state.tobytes())
+        key = (contact.tobytes(), stop_state.tobytes(), regime.tobytes())
         if key not in maps:
-            maps[key] = _affine_step(p, contact, stop_state)
+            maps[key] = _affine_step(p, contact, stop_state, regime)
         powers, B_T, inverse = maps[key]
         size = min(length, steps - 1 - j)
         x = road[j + 1 : j + 1 + size] @ B_T
@@ -622,16 +642,31 @@ def _event_driven(p, state, force, contact, stop_state):
             stretch = out[:, w : w + s]
             stops_now = _stop_state(p, stretch)
             wrong |= np.any(stops_now != stop_state, axis=1)
+        if links:  # spring travels and damper shaft velocities, and their segments
+            values = link_base - p.tables.ratio * out[:, w + s : at]
+            segments = np.sum(values[:, :, None] >= p.tables.breaks, axis=2) - 1
+            segments = np.clip(segments, 0, p.tables.last)
+            # a value on a table point (a shaft at rest, to rounding) may stay on either
+            # side: the force is continuous there, so leave the set only past a margin
+            low = np.where(regime > 0, p.tables.breaks[every, regime], -np.inf)
+            high = np.where(regime < p.tables.last, p.tables.breaks[every, regime + 1], np.inf)
+            outside = (values < low - TABLE_MARGIN) | (values > high + TABLE_MARGIN)
+            wrong |= np.any(outside, axis=1)
         kept = int(np.argmax(wrong)) if wrong.any() else size
         if kept:
             tries = 0
             # the textbook's residual and increment tests on every kept step
-            residual = out[:kept, w + s : w + s + n].copy()
+            residual = out[:kept, at : at + n].copy()
             residual[:, p.tire_dof] -= np.maximum(raw[:kept], 0.0) - p.preload
             residual -= p.external
             if s:  # an engaged stop pushes back on its excess over the limit
                 excess = (stretch[:kept] - _stop_limits(p, stop_state)) * (stop_state != 0)
                 residual += p.stop_k * excess @ p.rows
+            if links:  # the links' forces on the segments of the regime
+                forces = p.tables.slopes[every, regime] * values[:kept]
+                wheel = p.tables.ratio * (forces + p.tables.intercepts[every, regime])
+                link = wheel[:, :links] + wheel[:, links:] - p.shocks.static_force
+                residual -= link @ p.shocks.rows
             base = np.vstack([state[j] @ readout[:, -n:], out[: kept - 1, -n:]])
             force_scale = np.maximum(np.abs(base).max(axis=1), load_scale)
             passed = (np.abs(residual).max(axis=1) < p.tolerance * force_scale) & (
@@ -645,21 +680,26 @@ def _event_driven(p, state, force, contact, stop_state):
             if good < kept:  # a step failed the tests: leave it to the textbook loop
                 contact, stop_state = _newton(p, state, force, j, contact, stop_state, j + 1)
                 contact, j, length, tries = contact > 0, j + 1, SHORTEST_BLOCK, 0
+                regime = _shock_forces(p, state[j, :n], state[j, n : 2 * n])[1]
                 continue
         if kept == size:
             length = min(2 * length, LONGEST_BLOCK)
             continue
         # step j + 1 contradicts the set
-        if tries == 0:  # Newton's next iterate: the set that step's forces point to
+        if tries < retries:  # Newton's next iterate: the set that step's forces point to
             if p.max_iterations <= 1:
                 raise ConvergenceError(
                     f"Newton-Raphson did not converge at step {j + 1} "
-                    f"(t = {(j + 1) * p.dt:.6g} s) after {p.max_iterations} iterations"
+                    f"(t = {(j + 1) * p.dt:.6g} s) after {p.max_iterations} iterations; "
+                    f"last regime: {_describe(p, contact, stop_state, regime)}"
                 )
-            contact, tries = raw[kept] > 0, 1
+            contact, tries = raw[kept] > 0, tries + 1
             if s:
                 stop_state = stops_now[kept]
+            if links:
+                regime = segments[kept].astype(np.int32)
         else:  # that set does not hold either: a harder step, for the textbook loop
             contact, stop_state = _newton(p, state, force, j, contact, stop_state, j + 1)
             contact, j, tries = contact > 0, j + 1, 0
+            regime = _shock_forces(p, state[j, :n], state[j, n : 2 * n])[1]
         length = SHORTEST_BLOCK

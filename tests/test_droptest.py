@@ -64,7 +64,7 @@ def test_stops_engage_only_past_their_compression_and_limit_it():
 
 
 def test_linear_tables_reproduce_the_linear_drop():
-    linear = drop_test(height=0.4, duration=0.6, bump_stops=bb.BumpStops(), method="textbook")
+    linear = drop_test(height=0.4, duration=0.6, bump_stops=bb.BumpStops())
     tables = drop_test(
         height=0.4,
         duration=0.6,

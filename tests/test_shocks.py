@@ -18,15 +18,21 @@ LINEAR_SPRINGS = (
 )
 
 
+@pytest.mark.parametrize("method", ["fast", "textbook"])
 @pytest.mark.parametrize(
     ("road_class", "duration", "stops"),
     [("H", 1.5, None), ("H", 1.5, bb.BumpStops()), ("D", 5.0, None)],
 )
-def test_linear_damper_and_spring_reproduce_the_linear_suspension(road_class, duration, stops):
+def test_linear_damper_and_spring_reproduce_the_linear_suspension(
+    road_class, duration, stops, method
+):
     kwargs = dict(duration=duration, tire_contact="unilateral", bump_stops=stops, seed=2)
-    today = bb.simulate(road_class, 10.0, method="textbook", **kwargs)
-    tables = bb.simulate(road_class, 10.0, dampers=LINEAR_DAMPERS, springs=LINEAR_SPRINGS, **kwargs)
+    today = bb.simulate(road_class, 10.0, method=method, **kwargs)
+    tables = bb.simulate(
+        road_class, 10.0, method=method, dampers=LINEAR_DAMPERS, springs=LINEAR_SPRINGS, **kwargs
+    )
     assert np.abs(tables.u - today.u).max() < 1e-9 * np.abs(today.u).max()
+    assert np.abs(tables.v - today.v).max() < 1e-9 * np.abs(today.v).max()
     assert np.abs(tables.a - today.a).max() < 1e-9 * np.abs(today.a).max()
     assert np.abs(tables.tire_force - today.tire_force).max() < 1e-9 * today.tire_force.max()
 
@@ -128,3 +134,16 @@ def test_newton_failure_names_the_step_and_the_regime():
             np.eye(1) * m, np.zeros((1, 1)), np.zeros((1, 1)), 1e-3, [0], [k], [0.0], [0.0],
             road, road, u0=[-0.05], v0=[-3.0], shocks=shocks, max_iterations=1,
         )  # fmt: skip
+
+
+def test_fast_path_treats_table_segments_as_regimes():
+    real = (Damper.asymmetric(1520.0, 3040.0, 0.2, 500.0, 1500.0),) * 2
+    air = (Spring([0.0, 0.06, 0.12, 0.2], [0.0, 700.0, 2200.0, 6000.0]),) * 2
+    kwargs = dict(tire_contact="unilateral", bump_stops=bb.BumpStops(), dampers=real, springs=air)
+    book = bb.simulate("E", 10.0, 3.0, method="textbook", **kwargs)
+    fast = bb.simulate("E", 10.0, 3.0, method="fast", **kwargs)
+    assert np.abs(fast.u - book.u).max() < 1e-10 * np.abs(book.u).max()
+    assert np.abs(fast.tire_force - book.tire_force).max() < 1e-9 * book.tire_force.max()
+    # and the dampers really work on several segments
+    shaft = -(book.v @ bb.fullcar._links(P)[0][1:].T)
+    assert np.abs(shaft).max() > 0.2 and (shaft < -0.2).any()
