@@ -260,7 +260,12 @@ class Damper(_PiecewiseLinear):
 
     def bump_rebound_ratio(self, speed):
         """|F(-speed)| / F(speed): rebound over bump force at one shaft speed (m/s, > 0)."""
-        return float(-self.force(-speed) / self.force(speed))
+        if not (isinstance(speed, (int, float)) and math.isfinite(speed) and speed > 0):
+            raise ValueError(f"speed must be finite and > 0 m/s, got {speed!r}")
+        bump = float(self.force(speed))
+        if bump == 0:
+            raise ValueError(f"the damper has no bump force at speed={speed} m/s: no ratio")
+        return float(-self.force(-speed)) / bump
 
     def __repr__(self):
         return (

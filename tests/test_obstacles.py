@@ -114,3 +114,19 @@ def test_default_lap_has_no_obstacles_and_the_example_lap_two():
     with_obstacles = course_road(BAJA_ENDURANCE_LAP_WITH_OBSTACLES, seed=1)
     changed = np.nonzero(np.any(with_obstacles.height != plain.height, axis=0))[0] * plain.dx
     assert changed.min() > 709.7 and changed.max() < 890.4  # the jump at 710 m, the log at 890 m
+
+
+def test_a_log_under_one_side_rolls_the_car():
+    from bajanb.simulation import simulate_course
+
+    left = Course((Section("log", "A", 30.0, 4.0, obstacles=(Log(0.15, 10.0, side="left"),)),))
+    r = simulate_course(left, 4.0, start=1.5)
+    assert r.u[:, 3].min() < -0.01  # positive roll lowers the left side: a left log rolls it -
+    assert r.u[:, 3].min() < -2 * abs(r.u[:, 3].max())  # the first swing is the largest
+    assert np.all(r.tire_force >= 0) and np.all(np.isfinite(r.u))
+    with pytest.raises(TypeError, match="course"):
+        simulate_course("H", 1.0)
+    with pytest.raises(ValueError, match="duration"):
+        simulate_course(left, -1.0)
+    with pytest.raises(ValueError, match="start"):
+        simulate_course(left, 1.0, start=-2.0)

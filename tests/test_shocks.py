@@ -147,3 +147,10 @@ def test_fast_path_treats_table_segments_as_regimes():
     # and the dampers really work on several segments
     shaft = -(book.v @ bb.fullcar._links(P)[0][1:].T)
     assert np.abs(shaft).max() > 0.2 and (shaft < -0.2).any()
+
+
+def test_bump_rebound_ratio_never_returns_nan():
+    with pytest.raises(ValueError, match="no bump force"):
+        Damper.linear(0.0).bump_rebound_ratio(0.5)
+    with pytest.raises(ValueError, match="speed"):
+        Damper.linear(1000.0).bump_rebound_ratio(0.0)
