@@ -588,9 +588,11 @@ def _affine_step(p, contact, stop_state, regime=None):
     return powers, B.T, inverse
 
 
-def _event_driven(p, state, force, contact, stop_state, regime):
+def _event_driven(p, state, force, contact, stop_state, regime=None):
     """The fast path (module docstring): blocks of affine steps between set changes."""
     steps, n, w, s = state.shape[0], p.M.shape[0], p.tire_dof.size, p.rows.shape[0]
+    if regime is None:
+        regime = _shock_forces(p, state[0, :n], state[0, n : 2 * n])[1]
     links = 0 if p.shocks is None else p.shocks.rows.shape[0]
     road = np.hstack([p.z, p.z_rate, np.ones((steps, 1))])  # r[j] = (z, dz/dt, 1)
     # one product per block gives, for every step: the raw tire forces and the link
