@@ -138,6 +138,30 @@ def check(key: str, value) -> bool:
 
 # --- notebook 11 ---
 
+
+@answer(
+    "11.1",
+    rtol=0.02,
+    hint="bajanb.droptest.bottom_out_height(0.10, dampers=(d, d)) with the stiffer "
+    "high-speed bump damper d, in m",
+)
+def _bottom_out_with_firmer_high_speed_bump():
+    from .droptest import bottom_out_height
+    from .shocks import Damper
+
+    firmer = Damper.asymmetric(
+        1520.0, 3040.0, knee=0.2, high_speed_bump=1000.0, high_speed_rebound=1500.0
+    )
+    return bottom_out_height(0.10, dampers=(firmer, firmer))
+
+
+@answer("11.2", rtol=1e-3, hint="in free fall h = g t^2 / 2 until the tires touch, in s")
+def _first_contact_from_half_a_metre():
+    from .droptest import drop_test
+
+    return drop_test(height=0.5, duration=0.6).first_contact
+
+
 # --- notebook 12 ---
 
 # --- notebook 13 ---
