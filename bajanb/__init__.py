@@ -9,7 +9,9 @@ Modules, one physical concept each: :mod:`bajanb.road` (ISO 8608 road, Eqs. 1-6)
 :mod:`bajanb.design` (suspension sweeps), :mod:`bajanb.wheelhop` (unilateral tires),
 :mod:`bajanb.course` and :mod:`bajanb.endurance` (lap courses, streamed long runs),
 :mod:`bajanb.explorer` and :mod:`bajanb.plots` (the notebooks' figures), :mod:`bajanb.paper`
-(the paper's printed tables), :mod:`bajanb.exercises` (checks for the exercises).
+(the paper's printed tables), :mod:`bajanb.exercises` (checks for the exercises),
+:mod:`bajanb.obstacles` (jumps, logs, steps and tire enveloping), :mod:`bajanb.shocks`
+(nonlinear dampers and springs), :mod:`bajanb.droptest` (the drop test).
 
 Every submodule is imported here, so ``bajanb.<module>`` is always that module; no name
 re-exported below is also the name of a module.
@@ -19,6 +21,7 @@ from . import (  # noqa: F401  (bajanb.<module> is always that module)
     comfort,
     course,
     design,
+    droptest,
     endurance,
     exercises,
     explorer,
@@ -26,11 +29,13 @@ from . import (  # noqa: F401  (bajanb.<module> is always that module)
     integration,
     measured,
     modal,
+    obstacles,
     paper,
     plots,
     progress,
     quartercar,
     road,
+    shocks,
     simulation,
     spectral,
     wheelhop,
@@ -46,7 +51,8 @@ from .comfort import (
     weight,
     weighting_response,
 )
-from .course import BAJA_ENDURANCE_LAP, Course, Section
+from .course import BAJA_ENDURANCE_LAP, BAJA_ENDURANCE_LAP_WITH_OBSTACLES, Course, Section
+from .droptest import DropTestResult, drop_test
 from .endurance import RideStatistics, ride_statistics
 from .fullcar import (
     BAJA,
@@ -75,6 +81,7 @@ from .measured import (
     ride_report,
 )
 from .modal import DampedModes, Modes, damped_modes, free_vibration, modal_analysis
+from .obstacles import Bump, Jump, LogObstacle, Pothole, Step
 from .quartercar import BAJA_FRONT, BAJA_REAR, QuarterCarParameters
 from .road import (
     CLASS_BOUNDS,
@@ -88,6 +95,7 @@ from .road import (
     temporal_psd,
     wheel_inputs,
 )
+from .shocks import Damper, Spring
 from .simulation import SimulationResult, dof_index, simulate
 from .spectral import (
     acceleration_rms,
@@ -101,6 +109,16 @@ from .wheelhop import BumpStops, ConvergenceError
 __version__ = "0.1.0"
 
 __all__ = [
+    "BAJA_ENDURANCE_LAP_WITH_OBSTACLES",
+    "Bump",
+    "Damper",
+    "DropTestResult",
+    "Jump",
+    "LogObstacle",
+    "Pothole",
+    "Spring",
+    "Step",
+    "drop_test",
     "BAJA",
     "BAJA_FRONT",
     "BAJA_REAR",

@@ -2,7 +2,8 @@
 
 The road is built in space, not time: one lap of right and left tracks is
 synthesised on its own length (so laps join without a step), each track with a
-unit roughness spectrum (Eq. 4 and the corrected Eq. 5 in cycles/m), then scaled
+unit roughness spectrum (Eq. 4 and the corrected Eq. 5 in cycles/m, the lines of
+:func:`bajanb.road.spatial_lines`, the generator :func:`bajanb.road.road_profile` uses), then scaled
 by sqrt(Gd(n0)) of the section it lies in. The scale ramps linearly over
 `transition` metres at each boundary, so the height stays continuous. The car
 sits at x(t), piecewise linear in time at each section's speed; the front
@@ -13,11 +14,12 @@ meets what the front met, wheelbase/speed later.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .road import ISO_BAND, REFERENCE_SPATIAL_FREQUENCY, roughness_coefficient
+from .obstacles import CONTACT_LENGTH, Jump, LogObstacle, check_obstacles, obstacle_heights
+from .road import ISO_BAND, roughness_coefficient, spatial_lines
 
 
 @dataclass(frozen=True)
@@ -33,12 +35,17 @@ class Section:
         m, > 0.
     speed : float
         m/s, > 0.
+    obstacles : tuple of Bump, Pothole, LogObstacle, Step or Jump, optional
+        Discrete obstacles of :mod:`bajanb.obstacles`, each at its ``position`` in m
+        from the section's start, inside the section and not overlapping on a track;
+        :func:`course_road` adds them to the random road.
     """
 
     name: str
     road_class: object
     length: float
     speed: float
+    obstacles: tuple = ()
 
     def __post_init__(self):
         roughness_coefficient(self.road_class)
@@ -50,6 +57,8 @@ class Section:
                 raise ValueError(
                     f"section {self.name!r}: {field} must be finite and > 0, got {value!r}"
                 )
+        obstacles = check_obstacles(self.obstacles, self.length, f"section {self.name!r}")
+        object.__setattr__(self, "obstacles", obstacles)
 
 
 @dataclass(frozen=True)
@@ -112,6 +121,26 @@ mud and logs); each surface gets the ISO 8608 class usually read for it (graded 
 gravel C to D, rough trail E, rocks F, whoops G); speeds are typical of a Baja car there."""
 
 
+def _with_obstacles(course, obstacles):
+    sections = tuple(
+        replace(s, obstacles=obstacles[s.name]) if s.name in obstacles else s
+        for s in course.sections
+    )
+    return Course(sections, course.transition)
+
+
+BAJA_ENDURANCE_LAP_WITH_OBSTACLES = _with_obstacles(
+    BAJA_ENDURANCE_LAP,
+    {
+        "gravel sweepers": (Jump(height=0.4, length=2.5, position=120.0),),
+        "mud and logs": (LogObstacle(diameter=0.15, position=50.0),),
+    },
+)
+""":data:`BAJA_ENDURANCE_LAP` with one jump (a 2.5 m ramp to a 0.4 m lip, taken at
+45 km/h, 120 m into the gravel sweepers) and one 15 cm log across the track (50 m into
+mud and logs, at 15 km/h). Illustrative, like the lap; notebook 11 drives it."""
+
+
 @dataclass(frozen=True)
 class CourseRoad:
     """One lap of road in space, ready to be read at any position.
@@ -152,8 +181,20 @@ def _amplitude(course, x):
     return amplitude, slope
 
 
-def course_road(course, seed=0, dx=0.01, cutoff=0.2, band=ISO_BAND):
+def course_road(
+    course,
+    seed=0,
+    dx=0.01,
+    cutoff=0.2,
+    band=ISO_BAND,
+    enveloping="moving_average",
+    contact_length=CONTACT_LENGTH,
+):
     """Synthesise one lap of right and left tracks (Eqs. 4 and corrected 5, in space).
+
+    The sections' obstacles (:mod:`bajanb.obstacles`), filtered by the tire's
+    enveloping, are added to the random road; without obstacles the road is the
+    random road alone.
 
     Parameters
     ----------
@@ -165,6 +206,11 @@ def course_road(course, seed=0, dx=0.01, cutoff=0.2, band=ISO_BAND):
         Coherence cut-off v_l in cycles/m (Eq. 3).
     band : (float, float), optional
         Spatial band in cycles/m.
+    enveloping : {"moving_average", "two_point", None}, optional
+        Tire enveloping filter of the obstacles (:func:`bajanb.obstacles.envelope`);
+        None reads them with a point follower.
+    contact_length : float, optional
+        Tire contact patch length in m for the enveloping (0.2 m for Table 2's tire).
 
     Returns
     -------
@@ -177,6 +223,14 @@ def course_road(course, seed=0, dx=0.01, cutoff=0.2, band=ISO_BAND):
     >>> road = course_road(BAJA_ENDURANCE_LAP)
     >>> bool(np.abs(np.diff(road.height, axis=1)).max() < 0.02)
     True
+
+    A 15 cm log adds its height to the road (its area, enveloped or not):
+
+    >>> logs = Course((Section("logs", "C", 20.0, 4.0, obstacles=(LogObstacle(0.15, 10.0),)),))
+    >>> bare = Course((Section("logs", "C", 20.0, 4.0),))
+    >>> added = course_road(logs).height - course_road(bare).height
+    >>> round(float(added[0].sum() * 0.01 / (np.pi * 0.15**2 / 8 + 0.15**2 / 2)), 3)
+    1.0
     """
     if not isinstance(course, Course):
         raise TypeError(f"course must be a Course, got {type(course).__name__}")
@@ -184,29 +238,28 @@ def course_road(course, seed=0, dx=0.01, cutoff=0.2, band=ISO_BAND):
         raise ValueError(f"dx must be in (0, {1 / (4 * band[1]):.4g}) m")
     points = round(course.lap_length / dx)
     dx = course.lap_length / points
-    k = np.arange(
-        math.ceil(band[0] * course.lap_length), math.floor(band[1] * course.lap_length) + 1
-    )
-    k = k[k >= 1]
-    n = k / course.lap_length
-    dn = 1 / course.lap_length
-    rng = np.random.default_rng(seed)
-    psi, phi = rng.uniform(0, 2 * np.pi, (2, k.size))
-    unit = REFERENCE_SPATIAL_FREQUENCY**2 / n**2  # Gd(n) / Gd(n0), w = 2
-    gamma = cutoff**2 / (cutoff**2 + n**2)
-    amplitude = np.sqrt(2 * unit * dn)
-    right = amplitude * np.exp(1j * psi)
-    left = amplitude * (np.sqrt(gamma) * np.exp(1j * psi) + np.sqrt(1 - gamma) * np.exp(1j * phi))
+    lines = spatial_lines(1.0, course.lap_length, seed, band, cutoff)  # unit Gd(n0)
     height, slope = np.empty((2, points)), np.empty((2, points))
-    for track, coefficients in enumerate((right, left)):
+    for track, coefficients in enumerate((lines.right, lines.left)):
         spectrum = np.zeros(points // 2 + 1, dtype=complex)
-        spectrum[k] = coefficients * points / 2
+        spectrum[lines.index] = coefficients * points / 2
         height[track] = np.fft.irfft(spectrum, n=points)
-        spectrum[k] *= 2j * np.pi * n
+        spectrum[lines.index] *= 2j * np.pi * lines.n
         slope[track] = np.fft.irfft(spectrum, n=points)
     x = np.arange(points) * dx
     scale, scale_slope = _amplitude(course, x)
-    return CourseRoad(course, dx, height * scale, slope * scale + height * scale_slope)
+    height, slope = height * scale, slope * scale + height * scale_slope
+    offset = 0.0
+    for section in course.sections:
+        if section.obstacles:
+            start, added, added_slope = obstacle_heights(
+                section.obstacles, dx, offset, contact_length, enveloping
+            )
+            where = np.arange(start, start + added.shape[1]) % points
+            np.add.at(height, (slice(None), where), added)
+            np.add.at(slope, (slice(None), where), added_slope)
+        offset += section.length
+    return CourseRoad(course, dx, height, slope)
 
 
 def position(course, t):

@@ -16,6 +16,15 @@ its exact tangent (the effective stiffness of the current set) then moves from s
 to set until the residual and the increment are below tolerance; the effective
 stiffness of each set is factorised once and cached.
 
+Nonlinear springs and dampers (:mod:`bajanb.shocks`, passed as ``shocks``) are
+piecewise linear too: on each segment of their tables the link force is linear,
+so a segment is one more regime, and the same Newton-Raphson moves from regime to
+regime with the exact tangent (each link adds (MR^2 k + c1 MR^2 c) r r^T, k and c
+its segment's slopes). The fast path below treats a segment the same way: one more
+part of the set, whose change ends a block; a link may pass a table point by
+``TABLE_MARGIN`` (1e-9 m or m/s: a shaft at rest to rounding) before it changes
+segment there, which moves its force by at most 1e-9 times the change of slope.
+
 Two implementations give the same steps (to rounding):
 
 - ``method="textbook"``: that Newton-Raphson loop, one step at a time.
@@ -47,6 +56,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .modal import check_definite, check_symmetric
+from .shocks import Damper, ShockLinks, Spring
 
 
 @dataclass(frozen=True)
@@ -97,10 +107,14 @@ class _Problem(NamedTuple):
     z_rate: np.ndarray  # (T, w) m/s
     rows: np.ndarray  # (s, n) link stretches from u (s = 0 without stops)
     stop_k: float  # N/m
-    low: float  # -compression, m
-    high: float  # extension, m
+    low: float | np.ndarray  # -compression (from the stop reference), m
+    high: float | np.ndarray  # extension, m
     tolerance: float
     max_iterations: int
+    external: np.ndarray  # (n,) constant load (gravity in a drop test), N
+    penetration: bool  # contact="penetration": a tire pushes only while compressed
+    tables: object  # _Tables of `shocks`, or None
+    shocks: ShockLinks | None  # nonlinear springs and dampers on links, or None
 
 
 def newmark_contact(
@@ -123,11 +137,16 @@ def newmark_contact(
     tolerance=1e-10,
     max_iterations=30,
     method="fast",
+    shocks=None,
+    external_load=None,
+    stop_reference=None,
+    contact="force",
 ):
     """Newmark integration with unilateral tires and optional bump stops.
 
-    Solves M a + C v + K u = f_tire(u, v, t) + f_stop(u), u from static equilibrium,
-    with Newton-Raphson at each step (see the module docstring).
+    Solves M a + C v + K u = f_tire(u, v, t) + f_stop(u) + f_shock(u, v) + f_ext,
+    u from static equilibrium, with Newton-Raphson at each step (see the module
+    docstring).
 
     Parameters
     ----------
@@ -162,7 +181,22 @@ def newmark_contact(
         Newton-Raphson loop (module docstring). They take the same steps to
         rounding: 1e-11 relative over half a second of class H, 1e-11 over 10 s of
         class E. Over longer rough runs the two part, as any two roundings do
-        (module docstring).
+        (module docstring). With `shocks` the table segments are part of the set in
+        both; the two agree to 1e-11 over 3 s of class E with a digressive damper and
+        a progressive spring.
+    shocks : ShockLinks, optional
+        Nonlinear springs and dampers on links (their linear parts must not be in
+        `K` and `C`); each table segment is one more regime of the Newton iteration.
+    external_load : ndarray, shape (n,), optional
+        A constant load in N (gravity in a drop test); zero by default.
+    stop_reference : ndarray, shape (s,), optional
+        Link stretch in m from which each stop's compression and extension are
+        counted (the static ride position when u = 0 is not it); zero by default.
+    contact : {"force", "penetration"}, optional
+        "force" (the module's law): a tire touches while its spring and damper
+        force is positive, so a wheel coming down fast meets the ground c_t |v| / k_t
+        early. "penetration": also only while the tire is compressed, F_static +
+        k_t (z - u) > 0 (a tire in the air never pushes), as a drop test needs.
 
     Returns
     -------
@@ -204,6 +238,8 @@ def newmark_contact(
     """
     if method not in ("fast", "textbook"):
         raise ValueError(f"method must be 'fast' or 'textbook', got {method!r}")
+    if contact not in ("force", "penetration"):
+        raise ValueError(f"contact must be 'force' or 'penetration', got {contact!r}")
     M = check_symmetric("M", M)
     n = M.shape[0]
     C = check_symmetric("C", C, n)
@@ -226,6 +262,16 @@ def newmark_contact(
     if not (np.all(np.isfinite(z)) and np.all(np.isfinite(z_rate))):
         raise ValueError("z and z_rate must be finite")
     rows = np.zeros((0, n)) if stop_rows is None or stops is None else np.asarray(stop_rows, float)
+    external = np.zeros(n) if external_load is None else np.asarray(external_load, dtype=float)
+    if external.shape != (n,) or not np.all(np.isfinite(external)):
+        raise ValueError(f"external_load must be finite with shape ({n},)")
+    if shocks is not None:
+        shocks = _check_shocks(shocks, n)
+    reference = 0.0
+    if stop_reference is not None:
+        reference = np.asarray(stop_reference, dtype=float)
+        if reference.shape != (rows.shape[0],) or not np.all(np.isfinite(reference)):
+            raise ValueError(f"stop_reference must be finite with shape ({rows.shape[0]},)")
     problem = _Problem(
         M=M,
         C=C,
@@ -241,10 +287,14 @@ def newmark_contact(
         z_rate=z_rate,
         rows=rows,
         stop_k=0.0 if stops is None else float(stops.stiffness),
-        low=0.0 if stops is None else -stops.compression,
-        high=0.0 if stops is None else stops.extension,
+        low=0.0 if stops is None else reference - stops.compression,
+        high=0.0 if stops is None else reference + stops.extension,
         tolerance=tolerance,
         max_iterations=max_iterations,
+        external=external,
+        shocks=shocks,
+        penetration=contact == "penetration",
+        tables=None if shocks is None else _stack_tables(shocks),
     )
     steps = z.shape[0]
     state = np.zeros((steps, 3 * n))  # rows (u, v, a); the results are views into it
@@ -256,11 +306,13 @@ def newmark_contact(
         state[0, part * n : (part + 1) * n] = value
     u0, v0 = state[0, :n], state[0, n : 2 * n]
     force[0], contact, load, stop_state = _forces(problem, 0, u0, v0)
+    shock_load, regime = _shock_forces(problem, u0, v0)
+    load = load + shock_load + problem.external
     state[0, 2 * n :] = np.linalg.solve(M, load - C @ v0 - K @ u0)  # equilibrium at t = 0
     if method == "textbook":
         _newton(problem, state, force, 0, contact, stop_state)
     else:
-        _event_driven(problem, state, force, contact, stop_state)
+        _event_driven(problem, state, force, contact, stop_state, regime)
     return state[:, :n], state[:, n : 2 * n], state[:, 2 * n :], force
 
 
@@ -279,14 +331,122 @@ def _history(p):
     return np.hstack([c0 * M + c1 * C, c2 * M + c4 * C, c3 * M + c5 * C])
 
 
-def _inverse(p, contact, stop_state):
+def _inverse(p, contact, stop_state, regime=None):
     """Inverse effective stiffness (the exact Newton tangent) of one contact/stop set."""
     c0, c1 = _constants(p.dt, p.beta, p.gamma)[:2]
     effective = p.K + c0 * p.M + c1 * p.C
     effective[p.tire_dof, p.tire_dof] += contact * (p.kt + c1 * p.ct)
     engaged = p.rows[stop_state != 0]
     effective += p.stop_k * engaged.T @ engaged
+    if p.shocks is not None:
+        stiffness, damping = _shock_tangents(p, regime)
+        rows = p.shocks.rows
+        effective += rows.T @ ((stiffness + c1 * damping)[:, None] * rows)
     return np.linalg.inv(effective)
+
+
+def _check_shocks(shocks, n):
+    if not isinstance(shocks, ShockLinks):
+        raise TypeError(f"shocks must be a ShockLinks, got {type(shocks).__name__}")
+    rows = np.asarray(shocks.rows, dtype=float)
+    count = rows.shape[0] if rows.ndim == 2 else -1
+    if rows.ndim != 2 or rows.shape[1] != n:
+        raise ValueError(f"shocks.rows must have shape (L, {n}), got {rows.shape}")
+    if len(shocks.springs) != count or len(shocks.dampers) != count:
+        raise ValueError(f"shocks needs one spring and one damper per row ({count})")
+    for spring, damper in zip(shocks.springs, shocks.dampers, strict=True):
+        if not isinstance(spring, Spring) or not isinstance(damper, Damper):
+            raise TypeError("shocks.springs must hold Spring and shocks.dampers Damper objects")
+    travel = np.asarray(shocks.spring_travel, dtype=float)
+    static = np.asarray(shocks.static_force, dtype=float)
+    if travel.shape != (count,) or static.shape != (count,):
+        raise ValueError(f"shocks.spring_travel and shocks.static_force must have shape ({count},)")
+    return ShockLinks(rows, tuple(shocks.springs), tuple(shocks.dampers), travel, static)
+
+
+class _Tables(NamedTuple):
+    """The springs' then the dampers' tables of the links, stacked and padded (internal)."""
+
+    breaks: np.ndarray  # (2L, m) table points, padded with +inf
+    slopes: np.ndarray  # (2L, m - 1) per segment, padded with 0
+    intercepts: np.ndarray  # (2L, m - 1)
+    last: np.ndarray  # (2L,) index of each table's last segment
+    ratio: np.ndarray  # (2L,) motion ratios
+
+
+def _stack_tables(shocks):
+    tables = tuple(shocks.springs) + tuple(shocks.dampers)
+    width = max(t.x.size for t in tables)
+    breaks = np.full((len(tables), width), np.inf)
+    slopes = np.zeros((len(tables), width - 1))
+    intercepts = np.zeros((len(tables), width - 1))
+    for i, table in enumerate(tables):
+        breaks[i, : table.x.size] = table.x
+        slopes[i, : table.slopes.size] = table.slopes
+        intercepts[i, : table.intercepts.size] = table.intercepts
+    last = np.array([t.x.size - 2 for t in tables])
+    ratio = np.array([t.motion_ratio for t in tables])
+    return _Tables(breaks, slopes, intercepts, last, ratio)
+
+
+def _shock_forces(p, u, v):
+    """Load of the nonlinear links on the DoF (N) and their regime (table segments).
+
+    The regime holds each spring's segment, then each damper's.
+    """
+    if p.shocks is None:
+        return np.zeros(u.shape), np.zeros(0, dtype=np.int32)
+    tables, rows = p.tables, p.shocks.rows
+    count = rows.shape[0]
+    # spring travels x (m, compression +) and damper shaft velocities w (m/s, bump +)
+    values = np.concatenate([p.shocks.spring_travel, np.zeros(count)])
+    values -= tables.ratio * np.concatenate([rows @ u, rows @ v])
+    regime = np.clip(np.sum(values[:, None] >= tables.breaks, axis=1) - 1, 0, tables.last)
+    every = np.arange(2 * count)
+    forces = tables.slopes[every, regime] * values + tables.intercepts[every, regime]
+    wheel = tables.ratio * forces  # at the wheel, N
+    link = wheel[:count] + wheel[count:] - p.shocks.static_force
+    return rows.T @ link, regime.astype(np.int32)
+
+
+def _shock_tangents(p, regime):
+    """Wheel-side tangent stiffness (N/m) and damping (N s/m) of each link in a regime."""
+    tables = p.tables
+    count = p.shocks.rows.shape[0]
+    tangent = tables.slopes[np.arange(2 * count), regime] * tables.ratio**2
+    return tangent[:count], tangent[count:]
+
+
+def _shock_constant(p, regime, moving):
+    """The links' load in a regime that does not depend on u[j+1] (N).
+
+    On its segments F_s(x) = k x + b and F_d(w) = c w + e, and w = -MR r (c1 u[j+1] -
+    moving) by Newmark, so the link load is this constant minus the tangent times u[j+1].
+    """
+    tables, rows = p.tables, p.shocks.rows
+    count = rows.shape[0]
+    every = np.arange(2 * count)
+    slope, intercept = tables.slopes[every, regime], tables.intercepts[every, regime]
+    ratio = tables.ratio
+    spring = ratio[:count] * (slope[:count] * p.shocks.spring_travel + intercept[:count])
+    damper = ratio[count:] * intercept[count:]
+    damper += ratio[count:] ** 2 * slope[count:] * (rows @ moving)
+    return rows.T @ (spring + damper - p.shocks.static_force)
+
+
+def _describe(p, contact, stop_state, regime):
+    """The regime of a step in words, for error messages."""
+    wheels = [i for i, touching in enumerate(np.asarray(contact) > 0) if touching]
+    text = f"tires in contact {wheels} (of {p.tire_dof.size})"
+    if p.rows.shape[0]:
+        text += f", bump stops engaged {np.nonzero(stop_state)[0].tolist()}"
+    if p.shocks is not None:
+        count = len(p.shocks.springs)
+        text += (
+            f", spring table segments {np.asarray(regime[:count]).tolist()}, "
+            f"damper table segments {np.asarray(regime[count:]).tolist()}"
+        )
+    return text
 
 
 def _stop_state(p, stretch):
@@ -299,6 +459,11 @@ def _stop_limits(p, stop_state):
     return np.where(stop_state > 0, p.high, np.where(stop_state < 0, p.low, 0.0))
 
 
+def _gate(raw, spring):
+    """contact="penetration": no tire force where the tire is not compressed (spring <= 0)."""
+    return np.where(spring > 0, raw, np.minimum(raw, 0.0))
+
+
 def _forces(p, j, u, v):
     """Tire forces (>= 0), contact set, load on the structure and stop set at t_j.
 
@@ -307,6 +472,8 @@ def _forces(p, j, u, v):
     raw = (
         p.preload + p.kt * (p.z[j] - u[..., p.tire_dof]) + p.ct * (p.z_rate[j] - v[..., p.tire_dof])
     )
+    if p.penetration:
+        raw = _gate(raw, p.preload + p.kt * (p.z[j] - u[..., p.tire_dof]))
     load = np.zeros(u.shape)
     load[..., p.tire_dof] = np.maximum(raw, 0.0) - p.preload
     stretch = u @ p.rows.T
@@ -316,22 +483,25 @@ def _forces(p, j, u, v):
     return np.maximum(raw, 0.0), (raw > 0).astype(float), load, stop_state
 
 
-def _newton(p, state, force, start, contact, stop_state, end=None):
+def _newton(p, state, force, start, contact, stop_state, end=None, regime=None):
     """The textbook loop: Newton-Raphson at every step from `start` to `end`, in place.
 
     Fills state[start + 1 : end + 1] (to the last step by default) and returns the
     contact and stop sets of the last step.
     """
+    if regime is None:
+        n = p.M.shape[0]
+        regime = _shock_forces(p, state[start, :n], state[start, n : 2 * n])[1]
     n = p.M.shape[0]
     c0, c1, c2, c3, c4, c5 = _constants(p.dt, p.beta, p.gamma)
     history = _history(p)
     structure = np.hstack([p.M, p.C, p.K])  # residual: [M C K] [a; v; u] - load
     cache = {}
 
-    def inverse(contact, stop_state):
-        key = (contact.tobytes(), stop_state.tobytes())
+    def inverse(contact, stop_state, regime):
+        key = (contact.tobytes(), stop_state.tobytes(), regime.tobytes())
         if key not in cache:
-            cache[key] = _inverse(p, contact, stop_state)
+            cache[key] = _inverse(p, contact, stop_state, regime)
         return cache[key]
 
     load_scale = max(float(np.abs(p.preload).max()), 1.0)
@@ -339,7 +509,8 @@ def _newton(p, state, force, start, contact, stop_state, end=None):
         un, vn, an = state[j, :n], state[j, n : 2 * n], state[j, 2 * n :]
         base = history @ state[j]
         # v[j+1] = c1 u[j+1] - moving, with `moving` known from step j
-        moving = (c1 * un + c4 * vn + c5 * an)[p.tire_dof]
+        moving_all = c1 * un + c4 * vn + c5 * an
+        moving = moving_all[p.tire_dof]
         road = p.preload + p.kt * p.z[j + 1] + p.ct * (p.z_rate[j + 1] + moving)
         # Newton-Raphson from the last step's contact/stop set; the residual is piecewise
         # linear, so a step that keeps its set lands on a zero residual
@@ -347,13 +518,18 @@ def _newton(p, state, force, start, contact, stop_state, end=None):
             constant = np.zeros(n)  # the set's tire and stop loads that do not depend on u[j+1]
             constant[p.tire_dof] = contact * road - p.preload
             constant += p.stop_k * p.rows.T @ _stop_limits(p, stop_state)
-            guess = inverse(contact, stop_state) @ (base + constant)
+            constant += p.external
+            if p.shocks is not None:
+                constant += _shock_constant(p, regime, moving_all)
+            guess = inverse(contact, stop_state, regime) @ (base + constant)
             acc = c0 * (guess - un) - c2 * vn - c3 * an
             vel = vn + p.dt * ((1 - p.gamma) * an + p.gamma * acc)
             tires, new_contact, load, new_state = _forces(p, j + 1, guess, vel)
-            residual = structure @ np.concatenate([acc, vel, guess]) - load
-            increment = inverse(new_contact, new_state) @ residual
-            contact, stop_state = new_contact, new_state
+            shock_load, new_regime = _shock_forces(p, guess, vel)
+            residual = structure @ np.concatenate([acc, vel, guess]) - load - shock_load
+            residual -= p.external
+            increment = inverse(new_contact, new_state, new_regime) @ residual
+            contact, stop_state, regime = new_contact, new_state, new_regime
             # the residual against the largest force of the step's equation (its rounding
             # floor), the increment against the largest displacement
             force_scale = max(load_scale, float(np.abs(base).max()))
@@ -364,7 +540,8 @@ def _newton(p, state, force, start, contact, stop_state, end=None):
         else:
             raise ConvergenceError(
                 f"Newton-Raphson did not converge at step {j + 1} (t = {(j + 1) * p.dt:.6g} s) "
-                f"after {p.max_iterations} iterations: residual {np.abs(residual).max():.3g} N"
+                f"after {p.max_iterations} iterations: residual {np.abs(residual).max():.3g} N; "
+                f"last regime: {_describe(p, contact, stop_state, regime)}"
             )
         state[j + 1, :n], state[j + 1, n : 2 * n], state[j + 1, 2 * n :] = guess, vel, acc
         force[j + 1] = tires
@@ -372,9 +549,10 @@ def _newton(p, state, force, start, contact, stop_state, end=None):
 
 
 SHORTEST_BLOCK, LONGEST_BLOCK = 32, 1024  # steps; blocks double while the set holds
+TABLE_MARGIN = 1e-9  # m or m/s a link may pass a table point by and keep its segment
 
 
-def _affine_step(p, contact, stop_state):
+def _affine_step(p, contact, stop_state, regime=None):
     """The converged Newmark step of one contact/stop set as x[j+1] = A x[j] + B r[j+1].
 
     x = (u, v, a), shape (3n,); r = (z, dz/dt, 1), shape (2w + 1,). Returns the
@@ -383,14 +561,21 @@ def _affine_step(p, contact, stop_state):
     """
     n = p.M.shape[0]
     c0, c1, c2, c3, c4, c5 = _constants(p.dt, p.beta, p.gamma)
-    inverse = _inverse(p, contact, stop_state)
+    inverse = _inverse(p, contact, stop_state, regime)
     eye, zero = np.eye(n), np.zeros((n, n))
     on_tires = eye[:, p.tire_dof] * contact  # (n, w): the touching tires' columns
     moving = np.hstack([c1 * eye, c4 * eye, c5 * eye])[p.tire_dof]  # (w, 3n)
     constant = on_tires @ p.preload - eye[:, p.tire_dof] @ p.preload
     constant += p.stop_k * p.rows.T @ _stop_limits(p, stop_state)
+    constant += p.external
     # u[j+1] = inverse (history x + touching tires' k_t z + c_t (dz/dt + moving x) + constant)
-    A_u = inverse @ (_history(p) + on_tires @ (p.ct[:, None] * moving))
+    A_u = _history(p) + on_tires @ (p.ct[:, None] * moving)
+    if p.shocks is not None:  # the links' segments: their constant, and c MR^2 r.moving
+        constant += _shock_constant(p, regime, np.zeros(n))
+        rows = p.shocks.rows
+        gain = _shock_tangents(p, regime)[1]
+        A_u += rows.T @ (gain[:, None] * (rows @ np.hstack([c1 * eye, c4 * eye, c5 * eye])))
+    A_u = inverse @ A_u
     B_u = inverse @ np.hstack([on_tires * p.kt, on_tires * p.ct, constant[:, None]])
     # then the Newmark relations give a[j+1] and v[j+1]
     A_a = c0 * A_u - np.hstack([c0 * eye, c2 * eye, c3 * eye])
@@ -403,9 +588,12 @@ def _affine_step(p, contact, stop_state):
     return powers, B.T, inverse
 
 
-def _event_driven(p, state, force, contact, stop_state):
+def _event_driven(p, state, force, contact, stop_state, regime=None):
     """The fast path (module docstring): blocks of affine steps between set changes."""
     steps, n, w, s = state.shape[0], p.M.shape[0], p.tire_dof.size, p.rows.shape[0]
+    if regime is None:
+        regime = _shock_forces(p, state[0, :n], state[0, n : 2 * n])[1]
+    links = 0 if p.shocks is None else p.shocks.rows.shape[0]
     road = np.hstack([p.z, p.z_rate, np.ones((steps, 1))])  # r[j] = (z, dz/dt, 1)
     # one product per block gives, for every step: the raw tire forces and the link
     # stretches (which decide the set), the structure's [K C M] (u, v, a) (equilibrium)
@@ -414,6 +602,16 @@ def _event_driven(p, state, force, contact, stop_state):
     readout[p.tire_dof, np.arange(w)] = -p.kt
     readout[n + p.tire_dof, np.arange(w)] = -p.ct
     readout[:n, w:] = p.rows.T
+    if links:  # then the links' stretches and stretch rates (their table segments)
+        moves = np.zeros((3 * n, 2 * links))
+        moves[:n, :links], moves[n : 2 * n, links:] = p.shocks.rows.T, p.shocks.rows.T
+        readout = np.hstack([readout, moves])
+        link_base = np.concatenate([p.shocks.spring_travel, np.zeros(links)])
+        every = np.arange(2 * links)
+    at = w + s + 2 * links  # where the structure's [K C M] (u, v, a) starts
+    # sets a contradicting step may point to before the textbook loop takes it: table
+    # segments (one kink at a time) may need a few
+    retries = 1 if not links else max(min(4, p.max_iterations - 1), 1)
     readout = np.hstack([readout, np.vstack([p.K, p.C, p.M]), _history(p).T])
     from_road = np.zeros((steps, w + s))  # the road's part of the raw tire forces
     from_road[:, :w] = p.preload + p.kt * p.z + p.ct * p.z_rate
@@ -422,9 +620,9 @@ def _event_driven(p, state, force, contact, stop_state):
     contact = contact > 0
     j, length, tries = 0, SHORTEST_BLOCK, 0
     while j < steps - 1:
-        key = (contact.tobytes(), stop_state.tobytes())
+        key = (contact.tobytes(), stop_state.tobytes(), regime.tobytes())
         if key not in maps:
-            maps[key] = _affine_step(p, contact, stop_state)
+            maps[key] = _affine_step(p, contact, stop_state, regime)
         powers, B_T, inverse = maps[key]
         size = min(length, steps - 1 - j)
         x = road[j + 1 : j + 1 + size] @ B_T
@@ -438,20 +636,39 @@ def _event_driven(p, state, force, contact, stop_state):
             reach *= 2
         out = x @ readout
         raw = out[:, :w] + from_road[j + 1 : j + 1 + size, :w]
+        if p.penetration:
+            spring = p.preload + p.kt * (p.z[j + 1 : j + 1 + size] - x[:, p.tire_dof])
+            raw = _gate(raw, spring)
         wrong = np.any((raw > 0) != contact, axis=1)
         if s:
             stretch = out[:, w : w + s]
             stops_now = _stop_state(p, stretch)
             wrong |= np.any(stops_now != stop_state, axis=1)
+        if links:  # spring travels and damper shaft velocities, and their segments
+            values = link_base - p.tables.ratio * out[:, w + s : at]
+            segments = np.sum(values[:, :, None] >= p.tables.breaks, axis=2) - 1
+            segments = np.clip(segments, 0, p.tables.last)
+            # a value on a table point (a shaft at rest, to rounding) may stay on either
+            # side: the force is continuous there, so leave the set only past a margin
+            low = np.where(regime > 0, p.tables.breaks[every, regime], -np.inf)
+            high = np.where(regime < p.tables.last, p.tables.breaks[every, regime + 1], np.inf)
+            outside = (values < low - TABLE_MARGIN) | (values > high + TABLE_MARGIN)
+            wrong |= np.any(outside, axis=1)
         kept = int(np.argmax(wrong)) if wrong.any() else size
         if kept:
             tries = 0
             # the textbook's residual and increment tests on every kept step
-            residual = out[:kept, w + s : w + s + n].copy()
+            residual = out[:kept, at : at + n].copy()
             residual[:, p.tire_dof] -= np.maximum(raw[:kept], 0.0) - p.preload
+            residual -= p.external
             if s:  # an engaged stop pushes back on its excess over the limit
                 excess = (stretch[:kept] - _stop_limits(p, stop_state)) * (stop_state != 0)
                 residual += p.stop_k * excess @ p.rows
+            if links:  # the links' forces on the segments of the regime
+                forces = p.tables.slopes[every, regime] * values[:kept]
+                wheel = p.tables.ratio * (forces + p.tables.intercepts[every, regime])
+                link = wheel[:, :links] + wheel[:, links:] - p.shocks.static_force
+                residual -= link @ p.shocks.rows
             base = np.vstack([state[j] @ readout[:, -n:], out[: kept - 1, -n:]])
             force_scale = np.maximum(np.abs(base).max(axis=1), load_scale)
             passed = (np.abs(residual).max(axis=1) < p.tolerance * force_scale) & (
@@ -465,21 +682,26 @@ def _event_driven(p, state, force, contact, stop_state):
             if good < kept:  # a step failed the tests: leave it to the textbook loop
                 contact, stop_state = _newton(p, state, force, j, contact, stop_state, j + 1)
                 contact, j, length, tries = contact > 0, j + 1, SHORTEST_BLOCK, 0
+                regime = _shock_forces(p, state[j, :n], state[j, n : 2 * n])[1]
                 continue
         if kept == size:
             length = min(2 * length, LONGEST_BLOCK)
             continue
         # step j + 1 contradicts the set
-        if tries == 0:  # Newton's next iterate: the set that step's forces point to
+        if tries < retries:  # Newton's next iterate: the set that step's forces point to
             if p.max_iterations <= 1:
                 raise ConvergenceError(
                     f"Newton-Raphson did not converge at step {j + 1} "
-                    f"(t = {(j + 1) * p.dt:.6g} s) after {p.max_iterations} iterations"
+                    f"(t = {(j + 1) * p.dt:.6g} s) after {p.max_iterations} iterations; "
+                    f"last regime: {_describe(p, contact, stop_state, regime)}"
                 )
-            contact, tries = raw[kept] > 0, 1
+            contact, tries = raw[kept] > 0, tries + 1
             if s:
                 stop_state = stops_now[kept]
+            if links:
+                regime = segments[kept].astype(np.int32)
         else:  # that set does not hold either: a harder step, for the textbook loop
             contact, stop_state = _newton(p, state, force, j, contact, stop_state, j + 1)
             contact, j, tries = contact > 0, j + 1, 0
+            regime = _shock_forces(p, state[j, :n], state[j, n : 2 * n])[1]
         length = SHORTEST_BLOCK
