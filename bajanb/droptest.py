@@ -30,7 +30,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .fullcar import BAJA, GRAVITY, FullCarParameters, _links, matrices, suspension_travel
+from .fullcar import (
+    BAJA,
+    GRAVITY,
+    FullCarParameters,
+    matrices,
+    spring_damper_links,
+    suspension_rows,
+    suspension_travel,
+)
 from .fullcar import tire_damping as _tire_damping
 from .fullcar import tire_stiffness as _tire_stiffness
 from .shocks import car_shock_links
@@ -129,7 +137,7 @@ def _energy(result):
     u, v = result.u, result.v
     potential_lost = float(np.sum(masses[TRANSLATIONS] * g * (u[0] - u[-1])[TRANSLATIONS]))
     kinetic = float(0.5 * v[-1] @ M @ v[-1] - 0.5 * v[0] @ M @ v[0])
-    rows, stiffness, damping = _links(p)
+    rows, stiffness, damping = spring_damper_links(p)
     stretch, rate = u @ rows.T, v @ rows.T
     if result.links is not None:  # the suspension springs and dampers are tables
         stiffness, damping = stiffness.copy(), damping.copy()
@@ -272,7 +280,7 @@ def drop_test(
         ground,
         ground,
         u0=u0,
-        stop_rows=_links(params)[0][1:],
+        stop_rows=suspension_rows(params),
         stops=bump_stops,
         method=method,
         shocks=links,

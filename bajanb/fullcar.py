@@ -222,6 +222,41 @@ def tire_damping(params: FullCarParameters = BAJA) -> np.ndarray:
     return np.array([params.front_tire_damping] * 2 + [params.rear_tire_damping] * 2)
 
 
+def spring_damper_links(
+    params: FullCarParameters = BAJA,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The five spring-damper links between the car's bodies: rows, stiffnesses, dampings.
+
+    Link 0 is the seat cushion (k1, c1) between seat and body; links 1 to 4 are the
+    suspensions FR, FL, RL, RR (k2..k5, c2..c5) between body corner and wheel. Row r of
+    a link maps the DoF vector to its stretch, so K = sum k r r^T and C = sum c r r^T
+    (tires excluded; see :func:`structure_matrices`).
+
+    Parameters
+    ----------
+    params : FullCarParameters, optional
+        The car (default Table 2's).
+
+    Returns
+    -------
+    rows : ndarray, shape (5, 8)
+        Stretch per unit DoF (dimensionless; m/rad for pitch and roll).
+    stiffness : ndarray, shape (5,)
+        Link stiffnesses in N/m.
+    damping : ndarray, shape (5,)
+        Link dampings in N s/m.
+
+    Examples
+    --------
+    >>> rows, k, c = spring_damper_links()
+    >>> rows.shape, k.tolist()
+    ((5, 8), [15000.0, 14420.0, 14420.0, 23560.0, 23560.0])
+    """
+    _check_params(params)
+    rows, stiffness, damping = _links(params)
+    return rows.copy(), stiffness.copy(), damping.copy()
+
+
 def suspension_rows(params: FullCarParameters = BAJA) -> np.ndarray:
     """Rows that map the DoF vector to the four suspension stretches, shape (4, 8).
 

@@ -33,7 +33,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .fullcar import GRAVITY, _links, static_wheel_loads
+from .fullcar import GRAVITY, spring_damper_links, static_wheel_loads
 
 VELOCITY_UNITS = {"m/s": 1.0, "mm/s": 1e-3, "in/s": 0.0254}
 """Shaft velocity units a shock-dyno CSV may use, in m/s."""
@@ -422,7 +422,7 @@ def car_shock_links(params, dampers=None, springs=None, at_static=True, gravity=
     >>> bool(np.allclose(links.spring_travel, travel))
     True
     """
-    rows, stiffness, damping = _links(params)
+    rows, stiffness, damping = spring_damper_links(params)
     rows, stiffness, damping = rows[1:], stiffness[1:], damping[1:]
     dampers = axle_pair(dampers, Damper, "dampers")
     springs = axle_pair(springs, Spring, "springs")

@@ -2,6 +2,7 @@
 
 import importlib
 import pathlib
+import re
 import types
 
 import bajanb
@@ -38,4 +39,5 @@ def test_renamed_modules_hold_their_functions():
 def test_only_fullcar_reads_its_private_link_table():
     for path in PACKAGE.glob("*.py"):
         if path.stem != "fullcar":
-            assert "_links" not in path.read_text(), f"{path.name} calls fullcar._links"
+            calls = re.findall(r"(?<![A-Za-z0-9_])_links\b", path.read_text())
+            assert not calls, f"{path.name} calls fullcar._links"
