@@ -172,7 +172,11 @@ def _road_velocity_growth():
     return np.std(rates[1]) / np.std(rates[0])
 
 
-@answer("01.2", rtol=0.01, hint="gamma = 1/2 where f / v equals the cut-off v_l = 0.2 cycles/m")
+@answer(
+    "01.2",
+    rtol=0.01,
+    hint="gamma(f) of Eq. 3 = 1/2 where f / v equals the cut-off v_l = 0.2 cycles/m",
+)
 def _half_coherence_frequency():
     import scipy.optimize
 
@@ -181,13 +185,17 @@ def _half_coherence_frequency():
     return scipy.optimize.brentq(lambda f: road.coherence(f, 10.0) - 0.5, 0.01, 50.0)
 
 
-@answer("01.3", hint="a class letter, 'A' to 'H'")
-def _class_closest_to_10_cm():
+@answer("01.3", hint="a class letter; integrate (2 pi f)^2 Gd(f) over the band at 10 m/s")
+def _class_velocity_closest_to_3_m_per_s():
     from . import road
 
     low, high = road.ISO_BAND
-    rms = {c: np.sqrt(g * 0.1**2 * (1 / low - 1 / high)) for c, g in road.CLASSES.items()}
-    return min(rms, key=lambda c: abs(rms[c] - 0.10))
+    f = np.linspace(low * 10.0, high * 10.0, 20001)
+    rms = {
+        c: np.sqrt(np.trapezoid((2 * np.pi * f) ** 2 * road.temporal_psd(f, 10.0, c), f))
+        for c in road.CLASSES
+    }
+    return min(rms, key=lambda c: abs(rms[c] - 3.0))
 
 
 # --- notebook 02 ---

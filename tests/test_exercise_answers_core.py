@@ -3,7 +3,15 @@
 import numpy as np
 import pytest
 
-from bajanb import coherence, lift_off_probability, matrices, modal_analysis, simulate
+from bajanb import (
+    CLASSES,
+    ISO_BAND,
+    coherence,
+    lift_off_probability,
+    matrices,
+    modal_analysis,
+    simulate,
+)
 from bajanb.exercises import ANSWERS, check, is_right
 from bajanb.integration import newmark, newmark_recurrence
 
@@ -25,7 +33,12 @@ def test_reference_is_right_and_a_wrong_value_is_not(key, capsys):
 def test_road_answers():
     assert np.isclose(coherence(ANSWERS["01.2"].compute(), 10.0), 0.5, rtol=1e-9)
     assert abs(ANSWERS["01.1"].compute() - 2.0) < 0.02  # RMS road velocity is proportional to v
-    assert ANSWERS["01.3"].compute() == "F"
+    # the other reading of Eq. 2 (coherence gamma^2 = 1/2) gives another frequency: not right
+    assert not is_right("01.2", 0.2 * 10.0 * np.sqrt(np.sqrt(2) - 1))
+    # RMS road velocity in closed form: flat PSD 4 pi^2 v Gd(n0) n0^2 over v (n_hi - n_lo)
+    low, high = ISO_BAND
+    rms = {c: 2 * np.pi * 10.0 * 0.1 * np.sqrt(g * (high - low)) for c, g in CLASSES.items()}
+    assert ANSWERS["01.3"].compute() == min(rms, key=lambda c: abs(rms[c] - 3.0)) == "G"
 
 
 def test_full_car_answers():
