@@ -256,13 +256,22 @@ def _chain():
     return M, K, np.array([1.0, 0.0, -0.5, 0.0]), np.array([0.0, 2.0, 0.0, -1.0])
 
 
-@answer("04.1", rtol=0.01, hint="bisect on max |eig(A)| > 1 with newmark_recurrence(..., beta=1/6)")
+@answer(
+    "04.1",
+    rtol=0.01,
+    hint="in ms; rear tires twice as stiff; bisect on max |eig(A)| > 1 (newmark_recurrence)",
+)
 def _largest_stable_linear_acceleration_step():
+    import dataclasses
+
     from . import fullcar, modal
 
-    M, _, K = fullcar.matrices()
+    stiff = dataclasses.replace(
+        fullcar.BAJA, rear_tire_stiffness=2 * fullcar.BAJA.rear_tire_stiffness
+    )
+    M, _, K = fullcar.matrices(stiff)
     omega_max = 2 * np.pi * modal.modal_analysis(M, K).frequencies.max()
-    return 2 * np.sqrt(3) / omega_max
+    return 1000 * 2 * np.sqrt(3) / omega_max
 
 
 @answer(

@@ -1,9 +1,12 @@
 """The reference answers of notebooks 01, 03, 04 and 05, checked by an independent route."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 from bajanb import (
+    BAJA,
     CLASSES,
     ISO_BAND,
     coherence,
@@ -50,8 +53,9 @@ def test_full_car_answers():
 
 
 def test_newmark_answers():
-    M, C, K = matrices()
-    limit = ANSWERS["04.1"].compute()
+    stiff = dataclasses.replace(BAJA, rear_tire_stiffness=2 * BAJA.rear_tire_stiffness)
+    M, C, K = matrices(stiff)
+    limit = ANSWERS["04.1"].compute() / 1000  # ms to s
 
     def radius(h):
         return np.abs(np.linalg.eigvals(newmark_recurrence(M, C, K, h, beta=1 / 6)[0])).max()
