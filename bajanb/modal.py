@@ -208,7 +208,8 @@ def damped_modes(M: ArrayLike, C: ArrayLike, K: ArrayLike) -> DampedModes:
     Vibrations, Sec. 6.16, complex eigenvalue analysis). An underdamped mode is a conjugate
     pair lambda = -zeta omega_n +- i omega_n sqrt(1 - zeta^2); an overdamped mode is two
     real roots whose product is omega_n^2. Real roots are paired by the most nearly
-    parallel displacement vectors (exact when the damping is proportional).
+    parallel displacement vectors: exact when the damping is proportional, a convention
+    otherwise (then f_n and zeta of an overdamped pair depend on it; the roots do not).
 
     Parameters
     ----------
