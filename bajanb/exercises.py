@@ -311,7 +311,11 @@ def _class_c_speed_limit():
     return max(v for v in range(1, 31) if spectral.lift_off_probability("C", float(v)).max() < 1e-3)
 
 
-@answer("05.2", rtol=0.03, hint="seat RMS acceleration at 20 m/s over that at 5 m/s, class H")
+@answer(
+    "05.2",
+    rtol=0.03,
+    hint="spectral_response('H', v).acceleration_rms[0] at 20 m/s over that at 5 m/s",
+)
 def _seat_growth_5_to_20():
     from . import spectral
 

@@ -77,7 +77,18 @@ def test_baja_response_answers():
     limit = ANSWERS["05.1"].compute()
     assert lift_off_probability("C", float(limit)).max() < 1e-3
     assert lift_off_probability("C", float(limit + 1)).max() >= 1e-3
-    seat = [simulate("H", v, 20.0, 1e-3).a for v in (5.0, 20.0)]
-    steady = slice(2000, None)
-    ratio = np.sqrt(np.mean(seat[1][steady, 0] ** 2) / np.mean(seat[0][steady, 0] ** 2))
-    assert abs(ratio / ANSWERS["05.2"].compute() - 1) < 0.03  # one 20 s record, within 3 %
+    # the time domain, pooled over 8 roads (equilibrium start, first 2 s left out), within 3 of
+    # its standard errors: one record scatters by about 6 %, so one seed proves nothing
+    variance = {
+        v: np.array(
+            [
+                np.mean(simulate("H", v, 20.0, 1e-3, seed=s, start="equilibrium").a[2000:, 0] ** 2)
+                for s in range(8)
+            ]
+        )
+        for v in (5.0, 20.0)
+    }
+    per_seed = np.sqrt(variance[20.0] / variance[5.0])
+    pooled = np.sqrt(variance[20.0].mean() / variance[5.0].mean())
+    standard_error = per_seed.std(ddof=1) / np.sqrt(per_seed.size) / per_seed.mean()
+    assert abs(pooled / ANSWERS["05.2"].compute() - 1) < 3 * standard_error < 0.1
