@@ -190,7 +190,11 @@ def _road_velocity_growth():
     return np.std(rates[1]) / np.std(rates[0])
 
 
-@answer("01.2", rtol=0.01, hint="gamma = 1/2 where f / v equals the cut-off v_l = 0.2 cycles/m")
+@answer(
+    "01.2",
+    rtol=0.01,
+    hint="gamma(f) of Eq. 3 = 1/2 where f / v equals the cut-off v_l = 0.2 cycles/m",
+)
 def _half_coherence_frequency():
     import scipy.optimize
 
@@ -199,13 +203,17 @@ def _half_coherence_frequency():
     return scipy.optimize.brentq(lambda f: road.coherence(f, 10.0) - 0.5, 0.01, 50.0)
 
 
-@answer("01.3", hint="a class letter, 'A' to 'H'")
-def _class_closest_to_10_cm():
+@answer("01.3", hint="a class letter; integrate (2 pi f)^2 Gd(f) over the band at 10 m/s")
+def _class_velocity_closest_to_3_m_per_s():
     from . import road
 
     low, high = road.ISO_BAND
-    rms = {c: np.sqrt(g * 0.1**2 * (1 / low - 1 / high)) for c, g in road.CLASSES.items()}
-    return min(rms, key=lambda c: abs(rms[c] - 0.10))
+    f = np.linspace(low * 10.0, high * 10.0, 20001)
+    rms = {
+        c: np.sqrt(np.trapezoid((2 * np.pi * f) ** 2 * road.temporal_psd(f, 10.0, c), f))
+        for c in road.CLASSES
+    }
+    return min(rms, key=lambda c: abs(rms[c] - 3.0))
 
 
 # --- notebook 02 ---
@@ -299,13 +307,22 @@ def _chain():
     return M, K, np.array([1.0, 0.0, -0.5, 0.0]), np.array([0.0, 2.0, 0.0, -1.0])
 
 
-@answer("04.1", rtol=0.01, hint="bisect on max |eig(A)| > 1 with newmark_recurrence(..., beta=1/6)")
+@answer(
+    "04.1",
+    rtol=0.01,
+    hint="in ms; rear tires twice as stiff; bisect on max |eig(A)| > 1 (newmark_recurrence)",
+)
 def _largest_stable_linear_acceleration_step():
+    import dataclasses
+
     from . import fullcar, modal
 
-    M, _, K = fullcar.matrices()
+    stiff = dataclasses.replace(
+        fullcar.BAJA, rear_tire_stiffness=2 * fullcar.BAJA.rear_tire_stiffness
+    )
+    M, _, K = fullcar.matrices(stiff)
     omega_max = 2 * np.pi * modal.modal_analysis(M, K).frequencies.max()
-    return 2 * np.sqrt(3) / omega_max
+    return 1000 * 2 * np.sqrt(3) / omega_max
 
 
 @answer(
@@ -345,7 +362,11 @@ def _class_c_speed_limit():
     return max(v for v in range(1, 31) if spectral.lift_off_probability("C", float(v)).max() < 1e-3)
 
 
-@answer("05.2", rtol=0.03, hint="seat RMS acceleration at 20 m/s over that at 5 m/s, class H")
+@answer(
+    "05.2",
+    rtol=0.03,
+    hint="spectral_response('H', v).acceleration_rms[0] at 20 m/s over that at 5 m/s",
+)
 def _seat_growth_5_to_20():
     from . import spectral
 

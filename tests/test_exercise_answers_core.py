@@ -1,9 +1,20 @@
 """The reference answers of notebooks 01, 03, 04 and 05, checked by an independent route."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
-from bajanb import coherence, lift_off_probability, matrices, modal_analysis, simulate
+from bajanb import (
+    BAJA,
+    CLASSES,
+    ISO_BAND,
+    coherence,
+    lift_off_probability,
+    matrices,
+    modal_analysis,
+    simulate,
+)
 from bajanb.exercises import ANSWERS, check, is_right
 from bajanb.integration import newmark, newmark_recurrence
 
@@ -25,7 +36,12 @@ def test_reference_is_right_and_a_wrong_value_is_not(key, capsys):
 def test_road_answers():
     assert np.isclose(coherence(ANSWERS["01.2"].compute(), 10.0), 0.5, rtol=1e-9)
     assert abs(ANSWERS["01.1"].compute() - 2.0) < 0.02  # RMS road velocity is proportional to v
-    assert ANSWERS["01.3"].compute() == "F"
+    # the other reading of Eq. 2 (coherence gamma^2 = 1/2) gives another frequency: not right
+    assert not is_right("01.2", 0.2 * 10.0 * np.sqrt(np.sqrt(2) - 1))
+    # RMS road velocity in closed form: flat PSD 4 pi^2 v Gd(n0) n0^2 over v (n_hi - n_lo)
+    low, high = ISO_BAND
+    rms = {c: 2 * np.pi * 10.0 * 0.1 * np.sqrt(g * (high - low)) for c, g in CLASSES.items()}
+    assert ANSWERS["01.3"].compute() == min(rms, key=lambda c: abs(rms[c] - 3.0)) == "G"
 
 
 def test_full_car_answers():
@@ -37,8 +53,9 @@ def test_full_car_answers():
 
 
 def test_newmark_answers():
-    M, C, K = matrices()
-    limit = ANSWERS["04.1"].compute()
+    stiff = dataclasses.replace(BAJA, rear_tire_stiffness=2 * BAJA.rear_tire_stiffness)
+    M, C, K = matrices(stiff)
+    limit = ANSWERS["04.1"].compute() / 1000  # ms to s
 
     def radius(h):
         return np.abs(np.linalg.eigvals(newmark_recurrence(M, C, K, h, beta=1 / 6)[0])).max()
@@ -60,7 +77,18 @@ def test_baja_response_answers():
     limit = ANSWERS["05.1"].compute()
     assert lift_off_probability("C", float(limit)).max() < 1e-3
     assert lift_off_probability("C", float(limit + 1)).max() >= 1e-3
-    seat = [simulate("H", v, 20.0, 1e-3).a for v in (5.0, 20.0)]
-    steady = slice(2000, None)
-    ratio = np.sqrt(np.mean(seat[1][steady, 0] ** 2) / np.mean(seat[0][steady, 0] ** 2))
-    assert abs(ratio / ANSWERS["05.2"].compute() - 1) < 0.03  # one 20 s record, within 3 %
+    # the time domain, pooled over 8 roads (equilibrium start, first 2 s left out), within 3 of
+    # its standard errors: one record scatters by about 6 %, so one seed proves nothing
+    variance = {
+        v: np.array(
+            [
+                np.mean(simulate("H", v, 20.0, 1e-3, seed=s, start="equilibrium").a[2000:, 0] ** 2)
+                for s in range(8)
+            ]
+        )
+        for v in (5.0, 20.0)
+    }
+    per_seed = np.sqrt(variance[20.0] / variance[5.0])
+    pooled = np.sqrt(variance[20.0].mean() / variance[5.0].mean())
+    standard_error = per_seed.std(ddof=1) / np.sqrt(per_seed.size) / per_seed.mean()
+    assert abs(pooled / ANSWERS["05.2"].compute() - 1) < 3 * standard_error < 0.1
