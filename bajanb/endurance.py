@@ -40,7 +40,6 @@ from .fullcar import (
     matrices,
     road_forces,
     static_wheel_loads,
-    structure_matrices,
     suspension_rows,
     tire_damping,
     tire_forces,
@@ -48,6 +47,7 @@ from .fullcar import (
 )
 from .integration import newmark_chunk, newmark_stream, newmark_stream_state
 from .progress import ProgressBar
+from .shocks import contact_structure
 from .wheelhop import BumpStops, ConvergenceError, newmark_contact
 
 STATIONARY_LAP_MAX = 20_000.0
@@ -135,6 +135,7 @@ _SET_BY_RIDE_STATISTICS = (
     "v0",
     "stop_rows",
     "stops",
+    "shocks",
 )
 """Arguments of :func:`bajanb.wheelhop.newmark_contact` that `ride_statistics` fills in itself."""
 
@@ -179,7 +180,9 @@ def _linear_chunks(params, road, steps, chunk_steps, dt):
         yield u, a, tire_forces(params, u, v, z, z_rate) < 0, x
 
 
-def _unilateral_chunks(params, road, steps, chunk_steps, dt, bump_stops, contact_options):
+def _unilateral_chunks(
+    params, road, steps, chunk_steps, dt, bump_stops, dampers, springs, contact_options
+):
     """(u, a, off, x) chunk by chunk: tires that only push, by the Newton Newmark.
 
     Each chunk restarts :func:`bajanb.wheelhop.newmark_contact` from the last step of
@@ -190,7 +193,7 @@ def _unilateral_chunks(params, road, steps, chunk_steps, dt, bump_stops, contact
     M, _, _ = matrices(params)
     stiffness, damping = tire_stiffness(params), tire_damping(params)
     wheels = np.arange(4, 8)
-    structure_C, structure_K = structure_matrices(params)  # the car without its tires
+    structure_C, structure_K, shocks = contact_structure(params, dampers, springs)
     static_load = static_wheel_loads(params)
     stop_rows = suspension_rows(params)
     u0 = v0 = None
@@ -215,6 +218,7 @@ def _unilateral_chunks(params, road, steps, chunk_steps, dt, bump_stops, contact
                 v0=v0,
                 stop_rows=stop_rows,
                 stops=bump_stops,
+                shocks=shocks,
                 **contact_options,
             )
         except ConvergenceError as error:  # its step and time count from the chunk's start
@@ -238,6 +242,8 @@ def ride_statistics(
     progress=False,
     tire_contact: Literal["linear", "unilateral"] = "linear",
     bump_stops=None,
+    dampers=None,
+    springs=None,
     **contact_options,
 ):
     """Ride statistics of a long run, simulated in chunks at bounded memory.
@@ -268,6 +274,9 @@ def ride_statistics(
         path by default, chunk by chunk with the state carried over.
     bump_stops : BumpStops or None, optional
         Bump stops on the four suspensions (unilateral tires only).
+    dampers, springs : (front, rear) pair of Damper / Spring, or None, optional
+        Shock-absorber and spring tables of :mod:`bajanb.shocks`, one per axle
+        (unilateral tires only); None keeps Table 2's linear rates.
     **contact_options
         Unilateral tires only: further keyword arguments of
         :func:`bajanb.wheelhop.newmark_contact`, passed on unchanged to every chunk
@@ -318,6 +327,8 @@ def ride_statistics(
     if not isinstance(params, FullCarParameters):
         raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
     _check_contact_options(tire_contact, bump_stops, contact_options)
+    if tire_contact == "linear" and (dampers is not None or springs is not None):
+        raise ValueError("dampers and springs need tire_contact='unilateral' (Newton-Raphson)")
     for name, value in (("duration", duration), ("dt", dt), ("chunk", chunk)):
         if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
             raise ValueError(f"{name} must be finite and > 0 s, got {value!r}")
@@ -356,7 +367,7 @@ def ride_statistics(
         chunks = _linear_chunks(params, road, steps, chunk_steps, dt)
     else:
         chunks = _unilateral_chunks(
-            params, road, steps, chunk_steps, dt, bump_stops, contact_options
+            params, road, steps, chunk_steps, dt, bump_stops, dampers, springs, contact_options
         )
     done = 0
     for u, a, off_ground, x in chunks:

@@ -33,7 +33,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .fullcar import GRAVITY, spring_damper_links, static_wheel_loads
+from .fullcar import GRAVITY, spring_damper_links, static_wheel_loads, structure_matrices
 
 VELOCITY_UNITS = {"m/s": 1.0, "mm/s": 1e-3, "in/s": 0.0254}
 """Shaft velocity units a shock-dyno CSV may use, in m/s."""
@@ -445,3 +445,50 @@ def car_shock_links(params, dampers=None, springs=None, at_static=True, gravity=
         travel, static = np.zeros(4), np.zeros(4)
     links = ShockLinks(rows, corner_springs, corner_dampers, travel, static)
     return links, rows.T @ (stiffness[:, None] * rows), rows.T @ (damping[:, None] * rows)
+
+
+def contact_structure(params, dampers=None, springs=None):
+    """The car without its tires for the Newton-Raphson Newmark, with or without shock tables.
+
+    :func:`bajanb.wheelhop.newmark_contact` adds the tire forces itself, and, when the
+    suspension springs or dampers are tables, their forces too: then their linear parts
+    are taken out of the structure's C and K.
+
+    Parameters
+    ----------
+    params : FullCarParameters
+        The car.
+    dampers, springs : (front, rear) pair of Damper / Spring, or None, optional
+        Per-axle tables; None keeps Table 2's linear wheel rates.
+
+    Returns
+    -------
+    structure_C : ndarray, shape (8, 8)
+        Damping matrix in N s/m (N m s/rad for rotations) without tires, and without
+        the suspension dampers when a table carries them.
+    structure_K : ndarray, shape (8, 8)
+        Stiffness matrix in N/m (N m/rad) likewise.
+    shocks : ShockLinks or None
+        The links for ``newmark_contact(..., shocks=...)``; None when both are linear.
+
+    Examples
+    --------
+    >>> from bajanb.fullcar import BAJA, structure_matrices
+    >>> C0, K0, none = contact_structure(BAJA)
+    >>> none is None and bool(np.array_equal(K0, structure_matrices(BAJA)[1]))
+    True
+
+    With damper tables the suspension dampers c2..c5 leave C (the links carry them):
+
+    >>> from bajanb.fullcar import spring_damper_links
+    >>> C1, K1, links = contact_structure(BAJA, dampers=(Damper.linear(1520.73),) * 2)
+    >>> rows, _, c = spring_damper_links(BAJA)
+    >>> suspension_C = rows[1:].T @ (c[1:, None] * rows[1:])
+    >>> links is not None and bool(np.allclose(C0 - C1, suspension_C, rtol=1e-12, atol=1e-9))
+    True
+    """
+    structure_C, structure_K = structure_matrices(params)
+    if dampers is None and springs is None:
+        return structure_C, structure_K, None
+    links, linear_K, linear_C = car_shock_links(params, dampers, springs)
+    return structure_C - linear_C, structure_K - linear_K, links

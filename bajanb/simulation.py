@@ -16,7 +16,6 @@ from .fullcar import (
     matrices,
     road_forces,
     static_wheel_loads,
-    structure_matrices,
     suspension_rows,
     suspension_travel,
     tire_damping,
@@ -25,7 +24,7 @@ from .fullcar import (
 )
 from .integration import newmark
 from .road import road_profile, wheel_inputs
-from .shocks import car_shock_links
+from .shocks import contact_structure
 from .wheelhop import BumpStops, newmark_contact
 
 
@@ -237,8 +236,6 @@ def simulate(
     nonlinear = dampers is not None or springs is not None
     if nonlinear and tire_contact == "linear":
         raise ValueError("dampers and springs need tire_contact='unilateral' (Newton-Raphson)")
-    if nonlinear:
-        shocks, linear_K, linear_C = car_shock_links(params, dampers, springs)
     if start == "equilibrium" and springs is not None:
         raise ValueError(
             "start='equilibrium' solves the statics with Table 2's linear springs; "
@@ -257,10 +254,7 @@ def simulate(
         u, v, a = newmark(M, C, K, forces, profile.dt, u0, v0, method=method)
         force = tire_forces(params, u, v, z, z_rate)
     else:
-        structure_C, structure_K = structure_matrices(params)
-        if nonlinear:  # the links carry the suspension springs and dampers instead
-            structure_K = structure_K - linear_K
-            structure_C = structure_C - linear_C
+        structure_C, structure_K, shocks = contact_structure(params, dampers, springs)
         u, v, a, force = newmark_contact(
             M,
             structure_C,
@@ -277,7 +271,7 @@ def simulate(
             stop_rows=suspension_rows(params),
             stops=bump_stops,
             method=method,
-            shocks=shocks if nonlinear else None,
+            shocks=shocks,
         )
     return SimulationResult(
         profile.t,
@@ -376,12 +370,7 @@ def simulate_course(
     u0 = np.linalg.solve(K, road_forces(params, z[:1], np.zeros((1, 4)))[0])
     kt, ct = tire_stiffness(params), tire_damping(params)
     wheels = np.arange(4, 8)
-    structure_C, structure_K = structure_matrices(params)
-    shocks = None
-    if dampers is not None or springs is not None:
-        shocks, linear_K, linear_C = car_shock_links(params, dampers, springs)
-        structure_K -= linear_K
-        structure_C -= linear_C
+    structure_C, structure_K, shocks = contact_structure(params, dampers, springs)
     u, v, a, force = newmark_contact(
         M,
         structure_C,

@@ -367,3 +367,31 @@ def test_exercise_12_3_reference_names_a_section():
     from bajanb.exercises import is_right
 
     assert is_right("12.3", "rocks") and not is_right("12.3", "trail")
+
+
+def test_race_with_shock_tables_equals_linear_rates_when_the_tables_are_linear():
+    """Tables holding Table 2's rates give the same race, to Newton's tolerance."""
+    from bajanb import Damper, Spring
+
+    common = dict(duration=6.0, seed=2, tire_contact="unilateral", chunk=2.0)
+    plain = ride_statistics("E", 10.0, **common)
+    tables = ride_statistics(
+        "E",
+        10.0,
+        dampers=(Damper.linear(BAJA.front_suspension_damping),) * 2,
+        springs=(
+            Spring.linear(BAJA.front_suspension_stiffness),
+            Spring.linear(BAJA.rear_suspension_stiffness),
+        ),
+        **common,
+    )
+    assert tables.seat_weighted_rms == pytest.approx(plain.seat_weighted_rms, rel=1e-6)
+    assert tables.seat_vdv == pytest.approx(plain.seat_vdv, rel=1e-6)
+    np.testing.assert_allclose(tables.airborne_fraction, plain.airborne_fraction, atol=1e-3)
+
+
+def test_shock_tables_need_unilateral_tires():
+    from bajanb import Damper
+
+    with pytest.raises(ValueError, match="dampers and springs need"):
+        ride_statistics("E", 10.0, duration=2.0, dampers=(Damper.linear(1500.0),) * 2)
