@@ -475,7 +475,13 @@ def _class_c_lift_off_speed_kmh():
     return float(speeds[np.argmax(share > 1e-3)])  # km/h
 
 
-@answer("10.2", rtol=0.0, atol=1.0, hint="np.mean(run.tire_force[run.t >= 2] == 0), in %")
+@answer(
+    "10.2",
+    rtol=0.0,
+    atol=1.0,
+    hint="np.mean(run.tire_force[run.t >= 2] == 0) (mean over the four wheels), "
+    "averaged over seeds 0 to 3, in %",
+)
 def _airborne_share_with_tire_damping_percent():
     import dataclasses
 
@@ -483,8 +489,11 @@ def _airborne_share_with_tire_damping_percent():
     from .simulation import simulate
 
     damped = dataclasses.replace(BAJA, front_tire_damping=1500.0, rear_tire_damping=1500.0)
-    run = simulate("E", 10.0, 20.0, 1e-3, params=damped, seed=0, tire_contact="unilateral")
-    return 100.0 * float(np.mean(run.tire_force[run.t >= 2.0] == 0))  # %
+    shares = []
+    for seed in range(4):
+        run = simulate("E", 10.0, 20.0, 1e-3, params=damped, seed=seed, tire_contact="unilateral")
+        shares.append(np.mean(run.tire_force[run.t >= 2.0] == 0))  # mean over wheels and samples
+    return 100.0 * float(np.mean(shares))  # %
 
 
 # --- notebook 11 ---
