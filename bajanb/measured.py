@@ -1030,6 +1030,13 @@ class SuspensionFit:
         Fitted model PSD plus noise floor per channel (NaN outside the band).
     iterations : int
         Model evaluations the least squares used.
+    roughness : float
+        Gd(n0) of the road the model was fitted on, m^3: the given one, or the fitted
+        one with ``fit_roughness=True`` (or ``road=None``).
+    roughness_interval : (float, float) or None
+        95 % confidence interval of the fitted Gd(n0), m^3, from the same Jacobian as
+        `intervals` (so the scales' intervals include the road's uncertainty); None
+        when the road was given.
     """
 
     scales: dict
@@ -1041,6 +1048,8 @@ class SuspensionFit:
     psd: dict
     model: dict
     iterations: int = 0
+    roughness: float = float("nan")
+    roughness_interval: tuple | None = None
 
 
 def _apply_scales(params, scales):
@@ -1066,6 +1075,7 @@ def identify_suspension(
     bins_per_decade=20,
     max_nfev=200,
     cross_spectra=True,
+    fit_roughness=False,
 ):
     """Identify front and rear suspension stiffness and damping from a logged run.
 
@@ -1082,8 +1092,10 @@ def identify_suspension(
         The logged run at constant speed.
     speed : float or str
         m/s, or the name of a speed channel (m/s) whose mean is used.
-    road : str or float
-        The road's class or Gd(n0) in m^3 (from :func:`classify_profile`, say).
+    road : str, float or None
+        The road's class or Gd(n0) in m^3 (from :func:`classify_profile`, say); with
+        `fit_roughness` only the starting value. None fits the roughness, starting
+        from the level that matches the auto-spectra of `params` itself.
     params : FullCarParameters, optional
         The car the scales apply to (masses, geometry and tires are taken as known).
     channels : dict of str to str, optional
@@ -1103,6 +1115,13 @@ def identify_suspension(
         Also fit the normalised cross-spectra G_ij / sqrt(G_ii G_jj) of each pair of
         channels (real and imaginary parts): their phases carry the car's transfer
         functions and hardly depend on the road's random realisation.
+    fit_roughness : bool, optional
+        Fit log Gd(n0) as a fifth parameter together with the scales (implied by
+        ``road=None``), for a road known only roughly: the result's
+        `roughness` and `roughness_interval`, and intervals of the scales that
+        include the road's uncertainty. The level of the auto-spectra is then
+        shared between the road and the car; the cross-spectra and the spectral
+        shapes separate them.
 
     Returns
     -------
@@ -1132,6 +1151,13 @@ def identify_suspension(
     >>> fit = identify_suspension(synthetic_log(hidden, seed=5), 10.0, "D")
     >>> {name: round(value, 1) for name, value in fit.scales.items()}
     {'front_stiffness': 1.4, 'rear_stiffness': 0.7, 'front_damping': 0.8, 'rear_damping': 1.5}
+
+    The road unknown too (class D: Gd(n0) = 1024e-6 m^3), starting from class C:
+
+    >>> fit = identify_suspension(synthetic_log(hidden, seed=5), 10.0, "C", fit_roughness=True)
+    >>> low, high = fit.roughness_interval
+    >>> bool(abs(fit.roughness / 1024e-6 - 1) < 0.1 and low < 1024e-6 < high)
+    True
     """
     if not isinstance(log, Log):
         raise TypeError(f"log must be a Log, got {type(log).__name__}")
@@ -1144,7 +1170,8 @@ def identify_suspension(
             )
         speed = float(np.mean(log.channels[speed]))
     speed = _positive("speed", speed)
-    gd0 = roughness_coefficient(road)
+    fit_roughness = bool(fit_roughness) or road is None
+    gd0 = 1e-3 if road is None else roughness_coefficient(road)
     channels = dict(LOG_CHANNELS if channels is None else channels)
     if not channels:
         raise ValueError("channels must map at least one log channel to a DoF")
@@ -1202,20 +1229,33 @@ def identify_suspension(
     weights = np.sqrt(number[keep])[:, None]
     names = SCALE_NAMES + (TIRE_NAMES if tire else ())
     clusters = measured.shape[1]
+    scale_names, scale_count = names, len(names)
 
     def model_matrix(x):
-        car = _apply_scales(params, dict(zip(names, np.exp(x), strict=True)))
+        scales = dict(zip(scale_names, np.exp(x[:scale_count]), strict=True))
+        car = _apply_scales(params, scales)
         A = receptance(fi, car)[:, dofs, :] * -((2 * np.pi * fi[:, None, None]) ** 2)
-        return np.einsum("fik,fkl,fjl->fij", A, unit_input, np.conj(A))
+        road_factor = np.exp(x[scale_count]) if fit_roughness else 1.0
+        return road_factor * np.einsum("fik,fkl,fjl->fij", A, unit_input, np.conj(A))
 
     def residuals(x):
         model = binned(model_matrix(x)) + np.diag(floors)
         return (weights * (measured - features(model))).ravel()
 
     bound = np.log(10.0)
+    start = np.zeros(scale_count + (1 if fit_roughness else 0))
+    if road is None:
+        # the level that matches the auto-spectra of `params` (above the noise floors)
+        level = np.real(np.diagonal(binned(model_matrix(start)), axis1=1, axis2=2))
+        auto_measured = np.exp(measured[:, : len(dofs)])
+        above = np.maximum(auto_measured - floors, 1e-3 * auto_measured)
+        gd0 *= float(np.exp(np.median(np.log(above / level))))
+        unit_input = unit_input * (gd0 / 1e-3)
+    if fit_roughness:
+        names = names + ("roughness",)
     result = scipy.optimize.least_squares(
         residuals,
-        np.zeros(len(names)),
+        start,
         bounds=(-bound, bound),
         x_scale=1.0,
         max_nfev=max_nfev,
@@ -1240,6 +1280,13 @@ def identify_suspension(
         )
     scales = {n: float(v) for n, v in zip(names, np.exp(result.x), strict=True)}
     intervals = _intervals(result, len(names), names, clusters=clusters)
+    roughness, roughness_interval = gd0, None
+    if fit_roughness:
+        factor = scales.pop("roughness")
+        roughness = gd0 * factor
+        low_r, high_r = intervals.pop("roughness")
+        roughness_interval = (gd0 * low_r, gd0 * high_r)
+        unit_input = unit_input * factor
     fitted = _apply_scales(params, scales)
     fitted_psd = _acceleration_psd(fi, fitted, unit_input, dofs)
     model = {}
@@ -1249,7 +1296,17 @@ def identify_suspension(
         model[name] = full
     psd = {n: spectra[n][1] for n in channels}
     return SuspensionFit(
-        scales, intervals, fitted, channels, (low, high), f, psd, model, int(result.nfev)
+        scales,
+        intervals,
+        fitted,
+        channels,
+        (low, high),
+        f,
+        psd,
+        model,
+        int(result.nfev),
+        float(roughness),
+        roughness_interval,
     )
 
 

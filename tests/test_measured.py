@@ -277,6 +277,50 @@ def test_identification_of_a_hidden_car_from_20_min_with_5_percent_noise(case):
     )
 
 
+ROUGHNESS_CASES = [  # hidden car, the road's Gd(n0) in m^3, where the fit starts
+    (
+        dict(front_stiffness=1.6, rear_stiffness=0.6, front_damping=0.7, rear_damping=1.8),
+        2500e-6,
+        "D",
+    ),
+    (
+        dict(front_stiffness=0.7, rear_stiffness=1.5, front_damping=1.3, rear_damping=0.6),
+        700e-6,
+        None,
+    ),
+    (
+        dict(front_stiffness=1.25, rear_stiffness=0.8, front_damping=0.75, rear_damping=1.4),
+        1500e-6,
+        "estimate",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", range(len(ROUGHNESS_CASES)))
+def test_identification_with_the_road_unknown_too(case):
+    truth, gd_n0, start = ROUGHNESS_CASES[case]
+    log = synthetic_log(
+        scale_suspension(BAJA, **truth), road=gd_n0, duration=1200.0, seed=40 + case
+    )
+    if start == "estimate":  # the section-3 way: Table 2's car, the body channel
+        start = estimate_roughness(log.channels["body_az"], log.fs, 10.0, "body").gd_n0
+    fit = identify_suspension(log, 10.0, start, fit_roughness=True)
+    assert tuple(fit.scales) == SCALE_NAMES == tuple(fit.intervals)
+    for name, value in truth.items():
+        assert abs(fit.scales[name] / value - 1) < 0.05, name
+        low, high = fit.intervals[name]
+        assert low <= value <= high, name
+    assert abs(fit.roughness / gd_n0 - 1) < 0.1
+    low, high = fit.roughness_interval
+    assert low <= gd_n0 <= high
+
+
+def test_a_known_road_is_kept_and_has_no_interval():
+    log = synthetic_log(scale_suspension(BAJA, 1.4, 0.7, 0.8, 1.5), duration=600.0, seed=5)
+    fit = identify_suspension(log, 10.0, 900e-6)
+    assert fit.roughness == 900e-6 and fit.roughness_interval is None
+
+
 def test_identification_on_a_speed_channel_and_fewer_channels():
     hidden = scale_suspension(BAJA, 0.8, 1.25, 1.3, 0.75)
     log = synthetic_log(hidden, road="E", duration=1200.0, seed=7)
