@@ -573,11 +573,13 @@ def _own_lap_worst_section():
 @answer(
     "13.1",
     rtol=0.03,
-    hint="estimate_roughness(..., 'front_left', params=fit.params): the identified car",
+    hint="estimate_roughness(log.channels['fl_az'], log.fs, speed, 'front_left', params=bb.BAJA)",
 )
-def _example_roughness_from_the_front_left_upright():
-    from .measured import estimate_roughness, example_log, identify_suspension
+def _example_roughness_from_the_front_left_upright_with_table_2s_car():
+    from .fullcar import BAJA
+    from .measured import EXAMPLE_SPEED, estimate_roughness, example_log
 
     log = example_log()
-    car = identify_suspension(log, "speed", "D").params
-    return estimate_roughness(log.channels["fl_az"], log.fs, 10.0, "front_left", params=car).gd_n0
+    return estimate_roughness(
+        log.channels["fl_az"], log.fs, EXAMPLE_SPEED, "front_left", params=BAJA
+    ).gd_n0

@@ -1143,7 +1143,11 @@ def identify_suspension(
     determined: near the body modes the front damper's force is larger than the
     spring's. Fewer channels give wider intervals; the auto-spectra alone
     (``cross_spectra=False``) gave 2.2 % r.m.s. error on the front stiffness against
-    1.5 % with the cross-spectra (10 cars).
+    1.5 % with the cross-spectra (10 cars). With the road unknown too
+    (``fit_roughness=True`` from class D; 16 such cars on roads of Gd(n0) 256e-6 to
+    4096e-6 m^3, drawn log-uniformly): largest scale error 1.9 %, 63 of the 64 scale
+    intervals covered the truth; Gd(n0) within 0.7 %, its interval covering the truth
+    in 14 of 16.
 
     Examples
     --------
@@ -1316,7 +1320,7 @@ def identify_suspension(
 DEFAULT_LIMITS = {"sag": 0.06, "stroke": 0.05, "tire_load": 1 / 3, "scales": (0.25, 4.0)}
 """Limits of :func:`optimise_setup`: largest static sag (m), stroke that 3 sigma of the
 dynamic suspension travel must fit in (m), largest dynamic tire-load r.m.s. over static
-load (1/3: a Gaussian tire load goes negative 0.1 % of the time), and the range of
+load (1/3: a Gaussian tire load goes negative 0.13 % of the time, P(Z < -3)), and the range of
 each scale."""
 
 
