@@ -211,11 +211,14 @@ def _class_closest_to_10_cm():
 # --- notebook 02 ---
 
 
-@answer("02.1", rtol=0.01, hint="ride rate: the suspension and the tire in series, on m_s.")
-def _rear_body_bounce_frequency():
+@answer("02.1", rtol=0.01, hint="ride rate: the suspension and the softer tire in series, on m_s.")
+def _rear_body_bounce_frequency_softer_tire():
+    import dataclasses
+
     from .quartercar import BAJA_REAR
 
-    return BAJA_REAR.body_frequency  # Hz
+    softer = dataclasses.replace(BAJA_REAR, tire_stiffness=0.7 * BAJA_REAR.tire_stiffness)
+    return softer.body_frequency  # Hz
 
 
 @answer("02.2", rtol=0.02, hint="var = S M / (4 c_s) with S = (2 pi n0)^2 Gd(n0) v; then sqrt.")
@@ -228,10 +231,15 @@ def _front_travel_rms_class_d_15():
 @answer(
     "02.3", rtol=0.02, hint="minimise a / c + b c: c = sqrt(a / b) = k_s sqrt((m_s + m_u) / k_t)."
 )
-def _rear_comfort_damping():
+def _rear_comfort_damping_stiffer_spring():
+    import dataclasses
+
     from .quartercar import BAJA_REAR, optimum_damping
 
-    return optimum_damping(BAJA_REAR, "comfort")  # N s/m
+    stiffer = dataclasses.replace(
+        BAJA_REAR, suspension_stiffness=1.5 * BAJA_REAR.suspension_stiffness
+    )
+    return optimum_damping(stiffer, "comfort")  # N s/m
 
 
 @answer("02.4", rtol=0.02, hint="the variance grows as v: solve var(v) = (F_static / 3)^2 for v.")

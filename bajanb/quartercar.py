@@ -117,7 +117,19 @@ class QuarterCarParameters:
 
     @property
     def damping_ratio(self):
-        """Body damping ratio c_s / (2 sqrt(k_s m_s)), dimensionless (wheel held still)."""
+        """Body damping ratio c_s / (2 sqrt(k_s m_s)), dimensionless (wheel held still).
+
+        A nominal ratio of the body on the suspension spring alone, not the damping of
+        the coupled body mode: for :data:`BAJA_FRONT` it is 0.85, while the eigenvalues of
+        :func:`state_space` give one oscillating pair, at 3.23 Hz with zeta = 0.41, and
+        an overdamped wheel (two real eigenvalues).
+
+        >>> import numpy as np
+        >>> pole = [s for s in np.linalg.eigvals(state_space(BAJA_FRONT)[0]) if s.imag > 0]
+        >>> zeta = float(-pole[0].real / abs(pole[0]))
+        >>> round(BAJA_FRONT.damping_ratio, 2), len(pole), round(zeta, 2)
+        (0.85, 1, 0.41)
+        """
         return self.suspension_damping / (
             2 * math.sqrt(self.suspension_stiffness * self.sprung_mass)
         )
