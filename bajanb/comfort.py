@@ -43,9 +43,60 @@ HEALTH_ZONE_VDV = (8.5, 17.0)
 
 _Q1 = 1.0 / math.sqrt(2.0)
 
+MAX_OVERSAMPLING = 1024
+"""Largest oversampling factor L of :func:`weighting_filter` (it bounds the lowest fs)."""
+
+
+# Argument checks. The same short block sits in each core module (road, fullcar, modal,
+# integration, comfort), so that each one can be copied alone; keep the copies alike.
+
+
+def _real(name, value, low=-math.inf, high=math.inf, above=False, unit=""):
+    """`value` as a float, if it is a finite real number (Python or numpy; not a bool, complex
+    or str) with low <= value <= high (low < value if `above`); else TypeError/ValueError."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, (bool, np.bool_)) or not isinstance(
+        value, (int, float, np.integer, np.floating)
+    ):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__} {value!r:.50}")
+    try:
+        value = float(value)
+    except OverflowError:
+        value = math.inf
+    if not (math.isfinite(value) and (value > low if above else value >= low) and value <= high):
+        bounds = [f"{'>' if above else '>='} {low:g}"] if low > -math.inf else []
+        bounds += [f"<= {high:g}"] if high < math.inf else []
+        limits = "".join(f" and {bound}" for bound in bounds) + (f" {unit}" if unit else "")
+        raise ValueError(f"{name} must be finite{limits}, got {value!r}")
+    return value
+
+
+def _array(name, value, shape=None, low=-math.inf, above=False):
+    """`value` as a float ndarray, if it holds real numbers (not bools, complex or str), all
+    finite and >= low (> low if `above`), with `shape` (a str entry is any length: ("T", 4))."""
+    try:
+        array = np.asarray(value)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"{name} must be an array of real numbers ({error})") from None
+    if array.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must hold real numbers, got an array of dtype {array.dtype}")
+    if shape is not None and (
+        array.ndim != len(shape)
+        or any(isinstance(s, int) and s != n for s, n in zip(shape, array.shape, strict=False))
+    ):
+        wanted = "(" + ", ".join(str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
+        raise ValueError(f"{name} must have shape {wanted}, got {array.shape}")
+    array = array.astype(float)
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite (it holds NaN or inf)")
+    if np.any(array <= low if above else array < low):
+        raise ValueError(f"{name} must be {'>' if above else '>='} {low:g}, got {array.min()!r}")
+    return array
+
 
 def _check_curve(curve):
-    if curve not in WEIGHTINGS:
+    if not isinstance(curve, str) or curve not in WEIGHTINGS:
         raise ValueError(f"curve must be one of {', '.join(WEIGHTINGS)}, got {curve!r}")
     return WEIGHTINGS[curve]
 
@@ -95,13 +146,16 @@ def weighting_response(f, curve="Wk"):
     >>> np.round(np.abs(weighting_response([1.0, 8.0], "Wk")), 3).tolist()
     [0.482, 1.036]
     """
-    f = np.asarray(f, dtype=float)
-    if not np.all(np.isfinite(f)) or np.any(f < 0):
-        raise ValueError("f must be finite and >= 0 Hz")
+    f = _array("f", f, low=0.0)
     s = 2j * np.pi * f
     response = np.ones_like(s)
+    high = np.abs(s) > 1e50  # there, b(s)/a(s) = s^(nb-na) b~(1/s)/a~(1/s) does not overflow
+    inverse = 1.0 / np.where(high, s, 1.0)
     for b, a in _sections(curve):
-        response = response * np.polyval(b, s) / np.polyval(a, s)
+        direct = np.polyval(b, np.where(high, 0.0, s)) / np.polyval(a, np.where(high, 0.0, s))
+        reverse = np.polyval(b[::-1], inverse) / np.polyval(a[::-1], inverse)
+        reverse = reverse * inverse ** (len(a) - len(b))
+        response = response * np.where(high, reverse, direct)
     return response
 
 
@@ -146,7 +200,9 @@ def weighting_filter(fs, curve="Wk", tolerance=0.005):
     its corner frequencies prewarped (``scipy.signal.bilinear``). The transform
     still compresses frequencies near Nyquist, so the filter runs at L fs, with
     L the smallest power of two whose magnitude error against
-    :func:`weighting_response` stays below `tolerance` (0.5 %) up to fs/4. The
+    :func:`weighting_response` stays below `tolerance` (0.5 %) up to fs/4 (at most
+    64, and at least what puts L fs above twice the curve's highest corner frequency,
+    which the prewarp needs: fs > 0.2 Hz for Wk, with L up to 1024). The
     signal reaches L fs through a linear-phase Kaiser FIR interpolator (flat to
     about 1e-5 up to fs/4) and comes back by keeping every L-th sample. The
     whole chain matches the analog magnitude within 1 % up to fs/4.
@@ -163,14 +219,25 @@ def weighting_filter(fs, curve="Wk", tolerance=0.005):
     -------
     DigitalWeighting
     """
-    fs = _positive("fs", fs)
-    _check_curve(curve)
+    fs = _real("fs", fs, 0.0, 1e6, above=True, unit="Hz")
+    tolerance = _real("tolerance", tolerance, 0.0, 0.5, above=True)
+    p = _check_curve(curve)
+    corner = max(p[k] for k in ("f1", "f2", "f3", "f4", "f5", "f6") if p[k] and p[k] < math.inf)
+    if fs * MAX_OVERSAMPLING <= 2.0 * corner:  # the bilinear prewarp needs L fs > 2 f_corner
+        raise ValueError(
+            f"fs = {fs:g} Hz is too low for the {curve} weighting: it needs "
+            f"fs > {2.0 * corner / MAX_OVERSAMPLING:.3g} Hz (its {corner:g} Hz corner times "
+            f"2 / {MAX_OVERSAMPLING}, the largest oversampling)"
+        )
     f = np.geomspace(min(0.01, fs / 400), fs / 4, 800)
     analog = np.abs(weighting_response(f, curve))
-    for factor in (1, 2, 4, 8, 16, 32, 64):
+    for factor in 2 ** np.arange(int(math.log2(MAX_OVERSAMPLING)) + 1):
+        if fs * factor <= 2.0 * corner:
+            continue  # below twice the highest corner the prewarp is undefined
+        factor = int(factor)
         sos = _bilinear_sos(curve, fs * factor)
         _, digital = scipy.signal.sosfreqz(sos, worN=f, fs=fs * factor)
-        if np.max(np.abs(np.abs(digital) / analog - 1)) < tolerance:
+        if np.max(np.abs(np.abs(digital) / analog - 1)) < tolerance or factor >= 64:
             break
     half = 8  # interpolator half-length in input samples
     interpolator = np.array([])
@@ -186,7 +253,8 @@ def digital_response(f, weighting):
     Includes the interpolator's (linear-phase, aligned) response, so it is what
     :func:`weight` does to a sinusoid of frequency f below fs/2.
     """
-    f = np.asarray(f, dtype=float)
+    f = _array("f", f, low=0.0)
+    _check_weighting(weighting)
     rate = weighting.fs * weighting.factor
     _, response = scipy.signal.sosfreqz(weighting.sos, worN=f, fs=rate)
     if weighting.factor > 1:
@@ -197,23 +265,35 @@ def digital_response(f, weighting):
 
 
 def _signal(name, x, minimum=1):
-    x = np.asarray(x, dtype=float)
+    x = _array(name, x)
     if x.ndim != 1:
         raise ValueError(f"{name} must be 1-D, got shape {x.shape}")
     if x.size < minimum:
         raise ValueError(f"{name} must have at least {minimum} sample(s), got {x.size}")
-    if not np.all(np.isfinite(x)):
-        raise ValueError(f"{name} must be finite")
     return x
 
 
 def _positive(name, value):
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
-    value = float(value)
-    if not math.isfinite(value) or value <= 0:
-        raise ValueError(f"{name} must be finite and > 0, got {value!r}")
-    return value
+    return _real(name, value, 0.0, above=True)
+
+
+def _check_weighting(design, state=None):
+    if not isinstance(design, DigitalWeighting):
+        raise TypeError(f"design must be a DigitalWeighting, got {type(design).__name__}")
+    if state is not None and not isinstance(state, WeightingState):
+        raise TypeError(f"state must be a WeightingState, got {type(state).__name__}")
+
+
+def _scale(x):
+    """A power of two near max |x| (1 for zeros): x / scale is exact and far from overflow."""
+    peak = float(np.abs(x).max(initial=0.0))
+    return math.ldexp(1.0, math.frexp(peak)[1]) if peak > 0 else 1.0
+
+
+def _finite_result(names, value):
+    if not math.isfinite(value):
+        raise ValueError(f"{names} give a result that overflows to inf; check their sizes")
+    return float(value)
 
 
 def weight(acceleration, fs, curve="Wk"):
@@ -271,6 +351,7 @@ class WeightingState:
 
 def weighting_state(design):
     """The rest state of a :class:`DigitalWeighting` for :func:`weight_chunk`."""
+    _check_weighting(design)
     taps = design.interpolator.size
     history = np.zeros((taps - 1) // design.factor if taps else 0)
     return WeightingState(history, np.zeros((design.sos.shape[0], 2)))
@@ -309,6 +390,7 @@ def weight_chunk(x, design, state):
     True
     """
     x = _signal("x", x)
+    _check_weighting(design, state)
     if design.factor == 1:
         y, zi = scipy.signal.sosfilt(design.sos, x, zi=state.zi)
         return y, WeightingState(state.history, zi)
@@ -330,7 +412,8 @@ def rms(x):
     3.0
     """
     x = _signal("x", x)
-    return float(np.sqrt(np.mean(x**2)))
+    scale = _scale(x)
+    return float(np.sqrt(np.mean((x / scale) ** 2)) * scale)
 
 
 def running_rms(x, fs, window=1.0):
@@ -365,8 +448,21 @@ def running_rms(x, fs, window=1.0):
         raise ValueError(
             f"window must span 1 to {x.size} samples ({x.size / fs:g} s), got {window} s"
         )
-    energy = np.concatenate([[0.0], np.cumsum(x**2)])
-    return np.sqrt(np.maximum(energy[samples:] - energy[:-samples], 0.0) / samples)
+    # Window sums without cancellation: in blocks of N samples, a window starting at r in
+    # block b is the sum from r to the end of block b plus the start of block b + 1, each a
+    # cumulative sum of the window's own (non-negative) squares, never a difference.
+    scale = _scale(x)
+    blocks = -(-x.size // samples)
+    squares = np.zeros(blocks * samples)
+    squares[: x.size] = (x / scale) ** 2
+    squares = squares.reshape(blocks, samples)
+    head = np.cumsum(squares, axis=1)  # head[b, r] = sum of block b up to r
+    tail = np.cumsum(squares[:, ::-1], axis=1)[:, ::-1]  # tail[b, r] = sum from r to the end
+    start = np.arange(x.size - samples + 1)
+    b, r = np.divmod(start, samples)
+    following = head[np.minimum(b + 1, blocks - 1), np.maximum(r - 1, 0)]
+    sums = tail[b, r] + np.where(r > 0, following, 0.0)
+    return np.sqrt(sums / samples) * scale
 
 
 def mtvv(x, fs, window=1.0):
@@ -392,7 +488,8 @@ def vdv(x, fs):
     """
     x = _signal("x", x)
     fs = _positive("fs", fs)
-    return float((np.sum(x**4) / fs) ** 0.25)
+    scale = _scale(x)
+    return _finite_result("x and fs", np.sum((x / scale) ** 4) ** 0.25 / fs**0.25 * scale)
 
 
 def crest_factor(x):
@@ -405,6 +502,9 @@ def crest_factor(x):
     1.4142
     """
     x = _signal("x", x)
+    if not np.any(x):
+        raise ValueError("x is all zeros: its crest factor (peak / r.m.s.) is undefined")
+    x = x / _scale(x)
     return float(np.abs(x).max() / rms(x))
 
 
@@ -430,10 +530,7 @@ def comfort_reaction(a_w):
     >>> comfort_reaction(0.1)
     ('not uncomfortable',)
     """
-    if isinstance(a_w, bool) or not isinstance(a_w, (int, float, np.integer, np.floating)):
-        raise TypeError(f"a_w must be a real number, got {type(a_w).__name__}")
-    if not math.isfinite(a_w) or a_w < 0:
-        raise ValueError(f"a_w must be finite and >= 0 m/s^2, got {a_w!r}")
+    a_w = _real("a_w", a_w, 0.0, unit="m/s^2")
     return tuple(name for name, low, high in COMFORT_BANDS if low <= a_w < high)
 
 
@@ -462,14 +559,14 @@ def equivalent_rms(a_w, duration, reference_duration=8 * 3600.0, rule="B.1"):
     >>> round(equivalent_rms(1.0, 4 * 3600), 3)
     0.707
     """
-    exponent = {"B.1": 0.5, "B.2": 0.25}.get(rule)
+    exponent = {"B.1": 0.5, "B.2": 0.25}.get(rule) if isinstance(rule, str) else None
     if exponent is None:
         raise ValueError(f"rule must be 'B.1' or 'B.2', got {rule!r}")
     duration = _positive("duration", duration)
     reference_duration = _positive("reference_duration", reference_duration)
-    if not math.isfinite(a_w) or a_w < 0:
-        raise ValueError(f"a_w must be finite and >= 0 m/s^2, got {a_w!r}")
-    return float(a_w * (duration / reference_duration) ** exponent)
+    a_w = _real("a_w", a_w, 0.0, unit="m/s^2")
+    ratio = duration**exponent / reference_duration**exponent
+    return _finite_result("a_w, duration and reference_duration", a_w * ratio)
 
 
 def exposure_vdv(vdv_measured, measured_duration, exposure_duration):
@@ -480,9 +577,11 @@ def exposure_vdv(vdv_measured, measured_duration, exposure_duration):
     >>> round(exposure_vdv(2.0, 60.0, 16 * 60.0), 6)  # 16 times longer: twice the VDV
     4.0
     """
+    vdv_measured = _real("vdv_measured", vdv_measured, 0.0, unit="m/s^1.75")
     measured_duration = _positive("measured_duration", measured_duration)
     exposure_duration = _positive("exposure_duration", exposure_duration)
-    return float(vdv_measured * (exposure_duration / measured_duration) ** 0.25)
+    ratio = exposure_duration**0.25 / measured_duration**0.25
+    return _finite_result("vdv_measured and the durations", vdv_measured * ratio)
 
 
 def health_guidance(a_w=None, duration=None, vdv_value=None):
@@ -507,14 +606,17 @@ def health_guidance(a_w=None, duration=None, vdv_value=None):
     if (a_w is None) == (vdv_value is None):
         raise ValueError("give either a_w (with duration) or vdv_value")
     if vdv_value is not None:
-        value, (low, high) = float(vdv_value), HEALTH_ZONE_VDV
+        if duration is not None:
+            raise ValueError("duration goes with a_w; a vdv_value already contains the time")
+        value = _real("vdv_value", vdv_value, 0.0, unit="m/s^1.75")
+        low, high = HEALTH_ZONE_VDV
     else:
+        if duration is None:
+            raise ValueError("duration (s) is needed with a_w")
         duration = _positive("duration", duration)
-        scale = (8 * 3600.0 / duration) ** 0.5
-        value = float(a_w)
+        scale = (8 * 3600.0) ** 0.5 / duration**0.5
+        value = _real("a_w", a_w, 0.0, unit="m/s^2")
         low, high = (bound * scale for bound in HEALTH_ZONE_RMS_8H)
-    if not math.isfinite(value) or value < 0:
-        raise ValueError(f"the exposure value must be finite and >= 0, got {value!r}")
     if value < low:
         return "below the caution zone"
     return "within the caution zone" if value <= high else "above the caution zone"

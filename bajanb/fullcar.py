@@ -52,6 +52,66 @@ WHEEL_NAMES = ("front_right", "front_left", "rear_left", "rear_right")
 GRAVITY = 9.80665
 """Standard gravity in m/s^2."""
 
+PARAMETER_RANGES = {
+    "_mass": (1e-3, 1e6),
+    "_inertia": (1e-3, 1e6),
+    "_stiffness": (0.0, 1e9),
+    "_damping": (0.0, 1e7),
+    "_distance": (1e-3, 10.0),
+    "_half_track": (1e-3, 10.0),
+    "seat_": (-10.0, 10.0),
+}
+"""Accepted range of each kind of :class:`FullCarParameters` field, by name ending (seat_x and
+seat_y by their start), in kg, kg m^2, N/m, N s/m and m: wide, but physical."""
+
+
+# Argument checks. The same short block sits in each core module (road, fullcar, modal,
+# integration, comfort), so that each one can be copied alone; keep the copies alike.
+
+
+def _real(name, value, low=-math.inf, high=math.inf, above=False, unit=""):
+    """`value` as a float, if it is a finite real number (Python or numpy; not a bool, complex
+    or str) with low <= value <= high (low < value if `above`); else TypeError/ValueError."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, (bool, np.bool_)) or not isinstance(
+        value, (int, float, np.integer, np.floating)
+    ):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__} {value!r:.50}")
+    try:
+        value = float(value)
+    except OverflowError:
+        value = math.inf
+    if not (math.isfinite(value) and (value > low if above else value >= low) and value <= high):
+        bounds = [f"{'>' if above else '>='} {low:g}"] if low > -math.inf else []
+        bounds += [f"<= {high:g}"] if high < math.inf else []
+        limits = "".join(f" and {bound}" for bound in bounds) + (f" {unit}" if unit else "")
+        raise ValueError(f"{name} must be finite{limits}, got {value!r}")
+    return value
+
+
+def _array(name, value, shape=None, low=-math.inf, above=False):
+    """`value` as a float ndarray, if it holds real numbers (not bools, complex or str), all
+    finite and >= low (> low if `above`), with `shape` (a str entry is any length: ("T", 4))."""
+    try:
+        array = np.asarray(value)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"{name} must be an array of real numbers ({error})") from None
+    if array.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must hold real numbers, got an array of dtype {array.dtype}")
+    if shape is not None and (
+        array.ndim != len(shape)
+        or any(isinstance(s, int) and s != n for s, n in zip(shape, array.shape, strict=False))
+    ):
+        wanted = "(" + ", ".join(str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
+        raise ValueError(f"{name} must have shape {wanted}, got {array.shape}")
+    array = array.astype(float)
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite (it holds NaN or inf)")
+    if np.any(array <= low if above else array < low):
+        raise ValueError(f"{name} must be {'>' if above else '>='} {low:g}, got {array.min()!r}")
+    return array
+
 
 @dataclass(frozen=True)
 class FullCarParameters:
@@ -112,18 +172,10 @@ class FullCarParameters:
 
     def __post_init__(self):
         for field in fields(self):
-            value = getattr(self, field.name)
-            if isinstance(value, bool) or not isinstance(value, (int, float, np.number)):
-                raise TypeError(f"{field.name} must be a real number, got {type(value).__name__}")
-            if not math.isfinite(value):
-                raise ValueError(f"{field.name} must be finite, got {value!r}")
             name = field.name
-            if name.endswith(("_mass", "_inertia")) and value <= 0:
-                raise ValueError(f"{name} must be > 0, got {value!r}")
-            if name.endswith(("_stiffness", "_damping")) and value < 0:
-                raise ValueError(f"{name} must be >= 0, got {value!r}")
-            if name.endswith(("_distance", "_half_track")) and value <= 0:
-                raise ValueError(f"{name} must be > 0 m, got {value!r}")
+            kind = next(k for k in PARAMETER_RANGES if name.endswith(k) or name.startswith(k))
+            low, high = PARAMETER_RANGES[kind]
+            object.__setattr__(self, name, _real(name, getattr(self, name), low, high))
 
     @property
     def wheelbase(self):
@@ -256,13 +308,8 @@ def road_forces(params, z, z_rate):
     [393.72, 393.72, 478.2, 478.2]
     """
     _check_params(params)
-    z = np.asarray(z, dtype=float)
-    z_rate = np.asarray(z_rate, dtype=float)
-    for name, value in (("z", z), ("z_rate", z_rate)):
-        if value.ndim != 2 or value.shape[1] != 4:
-            raise ValueError(f"{name} must have shape (T, 4) for FR, FL, RL, RR, got {value.shape}")
-        if not np.all(np.isfinite(value)):
-            raise ValueError(f"{name} must be finite")
+    z = _array("z", z, shape=("T", 4))
+    z_rate = _array("z_rate", z_rate, shape=("T", 4))
     if z.shape != z_rate.shape:
         raise ValueError(f"z and z_rate must have the same shape, got {z.shape} and {z_rate.shape}")
     forces = np.zeros((z.shape[0], 8))
@@ -298,11 +345,51 @@ def static_wheel_loads(params=BAJA, gravity=GRAVITY):
     >>> bool(np.isclose(loads.sum(), total))
     True
     """
-    M, _, K = matrices(params)
-    weights = np.zeros(8)
-    weights[[0, 1, 4, 5, 6, 7]] = -np.diag(M)[[0, 1, 4, 5, 6, 7]] * gravity
-    static = np.linalg.solve(K, weights)
-    return -tire_stiffness(params) * static[4:]
+    _check_params(params)
+    gravity = _real("gravity", gravity, 0.0, 1e3, unit="m/s^2")
+    p = params
+    if p.seat_stiffness == 0:
+        raise ValueError("the car cannot stand: seat_stiffness = 0 leaves the seat unsupported")
+    tire = tire_stiffness(p)
+    suspension = np.array([p.front_suspension_stiffness] * 2 + [p.rear_suspension_stiffness] * 2)
+    wheel_weight = np.array([p.front_wheel_mass] * 2 + [p.rear_wheel_mass] * 2) * gravity
+    for wheel in range(4):
+        axle = "front" if wheel < 2 else "rear"
+        if suspension[wheel] == 0 and tire[wheel] == 0:
+            raise ValueError(
+                f"the car cannot stand: {axle}_suspension_stiffness and {axle}_tire_stiffness "
+                f"are both 0, so the {WHEEL_NAMES[wheel]} wheel is unsupported"
+            )
+    support = (suspension > 0) & (tire > 0)  # corners that carry the body
+    hanging = (suspension > 0) & (tire == 0)  # a wheel that hangs from the body, off the road
+    if support.sum() < 3:
+        raise ValueError(
+            "the car cannot stand: fewer than three corners have both a suspension and a tire "
+            f"stiffness > 0 (front_tire_stiffness={p.front_tire_stiffness}, "
+            f"rear_tire_stiffness={p.rear_tire_stiffness}, front_suspension_stiffness="
+            f"{p.front_suspension_stiffness}, rear_suspension_stiffness="
+            f"{p.rear_suspension_stiffness})"
+        )
+    # the body's equilibrium: upward suspension forces at the supports carry its weight at the
+    # centre of mass, the seat's weight at (l_s, b_s) and any hanging wheel at its corner
+    x, y = np.array(p.corner_positions).T
+    weights = np.concatenate([[p.body_mass * gravity, p.seat_mass * gravity], wheel_weight])
+    at_x = np.concatenate([[0.0, p.seat_x], x])
+    at_y = np.concatenate([[0.0, p.seat_y], y])
+    carried = np.concatenate([[True, True], hanging])
+    load = np.array([weights, weights * at_x, weights * at_y])[:, carried].sum(axis=1)
+    equilibrium = np.array([np.ones(4), x, y])[:, support]
+    force = np.linalg.lstsq(equilibrium, load, rcond=None)[0]
+    if support.sum() == 4:
+        # one redundant support: add the self-balanced warp that makes the corner deflections
+        # those of a rigid body, -S/k - m_w g/k_t with k the suspension and tire in series
+        warp = np.linalg.svd(equilibrium)[2][-1]
+        compliance = 1.0 / suspension + 1.0 / tire
+        offset = wheel_weight / tire
+        force -= warp * (warp @ (force * compliance) + warp @ offset) / (warp**2 @ compliance)
+    loads = np.where(suspension > 0, 0.0, wheel_weight)  # a wheel off the body stands alone
+    loads[support] = force + wheel_weight[support]
+    return loads
 
 
 def suspension_travel(params, u):
@@ -328,9 +415,7 @@ def suspension_travel(params, u):
     [[0.01, 0.01, 0.01, 0.01]]
     """
     _check_params(params)
-    u = np.asarray(u, dtype=float)
-    if u.ndim != 2 or u.shape[1] != 8:
-        raise ValueError(f"u must have shape (T, 8), got {u.shape}")
+    u = _array("u", u, shape=("T", 8))
     rows, _, _ = _links(params)
     return u @ rows[1:].T
 
@@ -366,11 +451,12 @@ def tire_forces(params, u, v, z, z_rate, gravity=GRAVITY):
     True
     """
     _check_params(params)
-    u, v = np.asarray(u, dtype=float), np.asarray(v, dtype=float)
-    z, z_rate = np.asarray(z, dtype=float), np.asarray(z_rate, dtype=float)
+    u, v = _array("u", u, shape=("T", 8)), _array("v", v, shape=("T", 8))
+    z, z_rate = _array("z", z, shape=("T", 4)), _array("z_rate", z_rate, shape=("T", 4))
+    static = static_wheel_loads(params, gravity)
     if u.shape != v.shape or u.ndim != 2 or u.shape[1] != 8:
         raise ValueError(f"u and v must have the same shape (T, 8), got {u.shape}, {v.shape}")
     if z.shape != (u.shape[0], 4) or z_rate.shape != z.shape:
         raise ValueError(f"z and z_rate must have shape ({u.shape[0]}, 4)")
     dynamic = tire_stiffness(params) * (z - u[:, 4:]) + tire_damping(params) * (z_rate - v[:, 4:])
-    return static_wheel_loads(params, gravity) + dynamic
+    return static + dynamic

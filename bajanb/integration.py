@@ -20,7 +20,79 @@ import numpy as np
 import scipy.linalg
 import scipy.signal
 
-from .modal import check_definite, check_symmetric
+# Argument checks. The same short block sits in each core module (road, fullcar, modal,
+# integration, comfort), so that each one can be copied alone; keep the copies alike.
+
+
+def _real(name, value, low=-math.inf, high=math.inf, above=False, unit=""):
+    """`value` as a float, if it is a finite real number (Python or numpy; not a bool, complex
+    or str) with low <= value <= high (low < value if `above`); else TypeError/ValueError."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, (bool, np.bool_)) or not isinstance(
+        value, (int, float, np.integer, np.floating)
+    ):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__} {value!r:.50}")
+    try:
+        value = float(value)
+    except OverflowError:
+        value = math.inf
+    if not (math.isfinite(value) and (value > low if above else value >= low) and value <= high):
+        bounds = [f"{'>' if above else '>='} {low:g}"] if low > -math.inf else []
+        bounds += [f"<= {high:g}"] if high < math.inf else []
+        limits = "".join(f" and {bound}" for bound in bounds) + (f" {unit}" if unit else "")
+        raise ValueError(f"{name} must be finite{limits}, got {value!r}")
+    return value
+
+
+def _array(name, value, shape=None, low=-math.inf, above=False):
+    """`value` as a float ndarray, if it holds real numbers (not bools, complex or str), all
+    finite and >= low (> low if `above`), with `shape` (a str entry is any length: ("T", 4))."""
+    try:
+        array = np.asarray(value)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"{name} must be an array of real numbers ({error})") from None
+    if array.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must hold real numbers, got an array of dtype {array.dtype}")
+    if shape is not None and (
+        array.ndim != len(shape)
+        or any(isinstance(s, int) and s != n for s, n in zip(shape, array.shape, strict=False))
+    ):
+        wanted = "(" + ", ".join(str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
+        raise ValueError(f"{name} must have shape {wanted}, got {array.shape}")
+    array = array.astype(float)
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite (it holds NaN or inf)")
+    if np.any(array <= low if above else array < low):
+        raise ValueError(f"{name} must be {'>' if above else '>='} {low:g}, got {array.min()!r}")
+    return array
+
+
+def check_symmetric(name, matrix, size=None):
+    """Return `matrix` as a float array after checking it is square, finite and symmetric."""
+    matrix = _array(name, matrix)
+    if matrix.ndim != 2 or matrix.shape[0] != matrix.shape[1] or matrix.size == 0:
+        raise ValueError(f"{name} must be a square matrix, got shape {matrix.shape}")
+    if size is not None and matrix.shape[0] != size:
+        raise ValueError(f"{name} must have shape ({size}, {size}) like M, got {matrix.shape}")
+    scale = max(np.abs(matrix).max(), np.finfo(float).tiny)
+    if np.abs(matrix - matrix.T).max() > 1e-10 * scale:
+        raise ValueError(f"{name} must be symmetric")
+    return matrix
+
+
+def check_definite(name, matrix, semi=False):
+    """Raise ValueError unless the symmetric `matrix` is positive (semi-)definite."""
+    eigenvalues = np.linalg.eigvalsh(matrix)
+    tolerance = 1e-12 * max(np.abs(eigenvalues).max(), np.finfo(float).tiny)
+    if semi and eigenvalues.min() < -tolerance:
+        raise ValueError(
+            f"{name} must be positive semi-definite (lowest eigenvalue {eigenvalues.min():.3g})"
+        )
+    if not semi and eigenvalues.min() <= tolerance:
+        raise ValueError(
+            f"{name} must be positive definite (lowest eigenvalue {eigenvalues.min():.3g})"
+        )
 
 
 def _check_system(M, C, K, F, dt, u0, v0, beta, gamma):
@@ -29,29 +101,29 @@ def _check_system(M, C, K, F, dt, u0, v0, beta, gamma):
     C = check_symmetric("C", C, n)
     K = check_symmetric("K", K, n)
     check_definite("M", M)
+    check_definite("C", C, semi=True)
     check_definite("K", K, semi=True)
-    F = np.asarray(F, dtype=float)
-    if F.ndim != 2 or F.shape[1] != n or F.shape[0] < 1:
+    F = _array("F", F, shape=("T", n))
+    if F.shape[0] < 1:
         raise ValueError(f"F must have shape (T, {n}) with T >= 1, got {F.shape}")
-    if not np.all(np.isfinite(F)):
-        raise ValueError("F must be finite")
-    if isinstance(dt, bool) or not isinstance(dt, (int, float, np.number)):
-        raise TypeError(f"dt must be a real number, got {type(dt).__name__}")
-    if not math.isfinite(dt) or dt <= 0:
-        raise ValueError(f"dt must be finite and > 0 s, got {dt!r}")
+    dt = _real("dt", dt, 0.0, 1e6, above=True, unit="s")
     initial = []
     for name, value in (("u0", u0), ("v0", v0)):
-        value = np.zeros(n) if value is None else np.asarray(value, dtype=float)
-        if value.shape != (n,):
-            raise ValueError(f"{name} must have shape ({n},), got {value.shape}")
-        if not np.all(np.isfinite(value)):
-            raise ValueError(f"{name} must be finite")
-        initial.append(value)
-    if not (math.isfinite(beta) and beta > 0):
-        raise ValueError(f"beta must be > 0, got {beta!r}")
-    if not (math.isfinite(gamma) and gamma >= 0.5):
-        raise ValueError(f"gamma must be >= 1/2 (no numerical growth), got {gamma!r}")
-    return M, C, K, F, float(dt), initial[0], initial[1]
+        initial.append(np.zeros(n) if value is None else _array(name, value, shape=(n,)))
+    beta = _real("beta", beta, 0.0, 1e3, above=True)
+    gamma = _real("gamma (>= 1/2: no numerical growth)", gamma, 0.5, 1e3)
+    with np.errstate(over="ignore"):
+        effective = M / (beta * np.float64(dt) ** 2)
+    if not np.all(np.isfinite(effective)):
+        raise ValueError(f"dt = {dt!r} s is too small: M / (beta dt^2) overflows")
+    return M, C, K, F, dt, initial[0], initial[1]
+
+
+def _check_response(*arrays):
+    """Raise ValueError if a response overflowed (loads or initial state too large)."""
+    for array in arrays:
+        if not np.all(np.isfinite(array)):
+            raise ValueError("F, u0 or v0 is too large: the response overflows to inf or NaN")
 
 
 def newmark_step(u, v, a, force_next, M, C, solve_effective, dt, beta, gamma):
@@ -92,7 +164,13 @@ def newmark_step(u, v, a, force_next, M, C, solve_effective, dt, beta, gamma):
 
 def _effective_solver(M, C, K, dt, beta, gamma):
     effective_stiffness = K + M / (beta * dt**2) + gamma * C / (beta * dt)
-    factor = scipy.linalg.cho_factor(effective_stiffness)
+    try:
+        factor = scipy.linalg.cho_factor(effective_stiffness)
+    except (np.linalg.LinAlgError, ValueError):
+        raise ValueError(
+            f"dt = {dt!r} s is too large for this system: K + M / (beta dt^2) + gamma C / "
+            "(beta dt) is not numerically positive definite"
+        ) from None
     return lambda rhs: scipy.linalg.cho_solve(factor, rhs)
 
 
@@ -122,6 +200,7 @@ def newmark_textbook(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5):
         u[j + 1], v[j + 1], a[j + 1] = newmark_step(
             u[j], v[j], a[j], F[j + 1], M, C, solve_effective, dt, beta, gamma
         )
+    _check_response(u, v, a)
     return u, v, a
 
 
@@ -153,7 +232,7 @@ def newmark_recurrence(M, C, K, dt, beta=0.25, gamma=0.5):
     (1.0, True)
     """
     M, C, K, _, dt, _, _ = _check_system(
-        M, C, K, np.zeros((1, len(M))), dt, None, None, beta, gamma
+        M, C, K, np.zeros((1, len(check_symmetric("M", M)))), dt, None, None, beta, gamma
     )
     n = M.shape[0]
     solve_effective = _effective_solver(M, C, K, dt, beta, gamma)
@@ -265,13 +344,16 @@ def newmark(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5, method="fast
     >>> round(float(u[-1, 0]), 9)
     0.05
     """
+    if not isinstance(method, str) or method not in ("fast", "textbook"):
+        raise ValueError(f"method must be 'fast' or 'textbook', got {method!r}")
     if method == "textbook":
         return newmark_textbook(M, C, K, F, dt, u0, v0, beta, gamma)
-    if method != "fast":
-        raise ValueError(f"method must be 'fast' or 'textbook', got {method!r}")
     M, C, K, F, dt, u0, v0 = _check_system(M, C, K, F, dt, u0, v0, beta, gamma)
-    if isinstance(block, bool) or not isinstance(block, (int, np.integer)) or block < 1:
+    if isinstance(block, (bool, np.bool_)) or not isinstance(block, (int, np.integer)):
+        raise TypeError(f"block must be a whole number >= 1, got {type(block).__name__}")
+    if block < 1:
         raise ValueError(f"block must be a whole number >= 1, got {block!r}")
+    block = int(block)
     n = M.shape[0]
     modes = modal_recurrence(M, C, K, dt, beta, gamma)
     if modes is None:  # (nearly) defective step matrix, e.g. critical damping
@@ -318,4 +400,5 @@ def newmark(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5, method="fast
         np.matmul(rows, to_acceleration, out=block_acceleration)
         block_acceleration += F[first:last] @ M_inv_T
     u, v, a = state[:, :n], state[:, n:], acceleration
+    _check_response(state, acceleration)
     return u, v, a

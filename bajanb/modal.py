@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -25,15 +26,61 @@ class Modes(NamedTuple):
     shapes: np.ndarray
 
 
+# Argument checks. The same short block sits in each core module (road, fullcar, modal,
+# integration, comfort), so that each one can be copied alone; keep the copies alike.
+
+
+def _real(name, value, low=-math.inf, high=math.inf, above=False, unit=""):
+    """`value` as a float, if it is a finite real number (Python or numpy; not a bool, complex
+    or str) with low <= value <= high (low < value if `above`); else TypeError/ValueError."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, (bool, np.bool_)) or not isinstance(
+        value, (int, float, np.integer, np.floating)
+    ):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__} {value!r:.50}")
+    try:
+        value = float(value)
+    except OverflowError:
+        value = math.inf
+    if not (math.isfinite(value) and (value > low if above else value >= low) and value <= high):
+        bounds = [f"{'>' if above else '>='} {low:g}"] if low > -math.inf else []
+        bounds += [f"<= {high:g}"] if high < math.inf else []
+        limits = "".join(f" and {bound}" for bound in bounds) + (f" {unit}" if unit else "")
+        raise ValueError(f"{name} must be finite{limits}, got {value!r}")
+    return value
+
+
+def _array(name, value, shape=None, low=-math.inf, above=False):
+    """`value` as a float ndarray, if it holds real numbers (not bools, complex or str), all
+    finite and >= low (> low if `above`), with `shape` (a str entry is any length: ("T", 4))."""
+    try:
+        array = np.asarray(value)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"{name} must be an array of real numbers ({error})") from None
+    if array.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must hold real numbers, got an array of dtype {array.dtype}")
+    if shape is not None and (
+        array.ndim != len(shape)
+        or any(isinstance(s, int) and s != n for s, n in zip(shape, array.shape, strict=False))
+    ):
+        wanted = "(" + ", ".join(str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
+        raise ValueError(f"{name} must have shape {wanted}, got {array.shape}")
+    array = array.astype(float)
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite (it holds NaN or inf)")
+    if np.any(array <= low if above else array < low):
+        raise ValueError(f"{name} must be {'>' if above else '>='} {low:g}, got {array.min()!r}")
+    return array
+
+
 def check_symmetric(name, matrix, size=None):
     """Return `matrix` as a float array after checking it is square, finite and symmetric."""
-    matrix = np.asarray(matrix, dtype=float)
-    if matrix.ndim != 2 or matrix.shape[0] != matrix.shape[1]:
+    matrix = _array(name, matrix)
+    if matrix.ndim != 2 or matrix.shape[0] != matrix.shape[1] or matrix.size == 0:
         raise ValueError(f"{name} must be a square matrix, got shape {matrix.shape}")
     if size is not None and matrix.shape[0] != size:
         raise ValueError(f"{name} must have shape ({size}, {size}) like M, got {matrix.shape}")
-    if not np.all(np.isfinite(matrix)):
-        raise ValueError(f"{name} must be finite")
     scale = max(np.abs(matrix).max(), np.finfo(float).tiny)
     if np.abs(matrix - matrix.T).max() > 1e-10 * scale:
         raise ValueError(f"{name} must be symmetric")
@@ -52,6 +99,19 @@ def check_definite(name, matrix, semi=False):
         raise ValueError(
             f"{name} must be positive definite (lowest eigenvalue {eigenvalues.min():.3g})"
         )
+
+
+def _scaled_eigh(M, K):
+    """eigh(K, M) on matrices scaled to unit size, so that extreme magnitudes do not overflow.
+
+    Returns eigenvalues, M-orthonormal vectors of the scaled problem and the ratio by which the
+    eigenvalues are to be multiplied (a float that may be inf or 0).
+    """
+    mass_scale = np.abs(M).max()
+    stiffness_scale = max(np.abs(K).max(), np.finfo(float).tiny)
+    eigenvalues, vectors = scipy.linalg.eigh(K / stiffness_scale, M / mass_scale)
+    with np.errstate(over="ignore"):
+        return eigenvalues, vectors, float(np.float64(stiffness_scale) / mass_scale)
 
 
 def modal_analysis(M, K):
@@ -88,8 +148,10 @@ def modal_analysis(M, K):
     K = check_symmetric("K", K, M.shape[0])
     check_definite("M", M)
     check_definite("K", K, semi=True)
-    eigenvalues, vectors = scipy.linalg.eigh(K, M)
-    frequencies = np.sqrt(np.clip(eigenvalues, 0.0, None)) / (2.0 * np.pi)
+    eigenvalues, vectors, scale = _scaled_eigh(M, K)
+    frequencies = np.sqrt(np.clip(eigenvalues, 0.0, None)) * math.sqrt(scale) / (2.0 * np.pi)
+    if not np.all(np.isfinite(frequencies)):
+        raise ValueError("K / M is too large: the natural frequencies overflow")
     shapes = vectors / np.linalg.norm(vectors, axis=0)
     largest = shapes[np.argmax(np.abs(shapes), axis=0), np.arange(shapes.shape[1])]
     shapes = shapes * np.sign(largest)
@@ -131,12 +193,15 @@ def free_vibration(M, K, u0, v0, t):
     check_definite("M", M)
     check_definite("K", K)
     n = M.shape[0]
-    u0, v0 = (np.asarray(x, dtype=float) for x in (u0, v0))
-    if u0.shape != (n,) or v0.shape != (n,):
-        raise ValueError(f"u0 and v0 must have shape ({n},)")
-    t = np.atleast_1d(np.asarray(t, dtype=float))
-    eigenvalues, phi = scipy.linalg.eigh(K, M)  # phi^T M phi = I
-    omega = np.sqrt(eigenvalues)
+    u0, v0 = _array("u0", u0, shape=(n,)), _array("v0", v0, shape=(n,))
+    t = np.atleast_1d(_array("t", t))
+    if t.ndim != 1:
+        raise ValueError(f"t must be 1-D, got shape {t.shape}")
+    eigenvalues, phi, scale = _scaled_eigh(M, K)
+    phi = phi / math.sqrt(np.abs(M).max())  # phi^T M phi = I
+    omega = np.sqrt(eigenvalues * scale)
+    if not np.all(np.isfinite(omega)) or not np.all(omega > 0):
+        raise ValueError("K / M gives natural frequencies that are not finite and > 0")
     q, p = phi.T @ M @ u0, phi.T @ M @ v0
     modal = q * np.cos(np.outer(t, omega)) + p / omega * np.sin(np.outer(t, omega))
     return modal @ phi.T

@@ -48,6 +48,57 @@ CLASS_BOUNDS = {
 """Lower and upper limits of Gd(n0) in m^3 per class (ISO 8608 Table 1; A has no
 lower limit and H no upper limit in the standard)."""
 
+MAX_SAMPLES = 50_000_000
+"""Most samples a generated record may hold (its five arrays then take 2 GB)."""
+
+
+# Argument checks. The same short block sits in each core module (road, fullcar, modal,
+# integration, comfort), so that each one can be copied alone; keep the copies alike.
+
+
+def _real(name, value, low=-math.inf, high=math.inf, above=False, unit=""):
+    """`value` as a float, if it is a finite real number (Python or numpy; not a bool, complex
+    or str) with low <= value <= high (low < value if `above`); else TypeError/ValueError."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, (bool, np.bool_)) or not isinstance(
+        value, (int, float, np.integer, np.floating)
+    ):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__} {value!r:.50}")
+    try:
+        value = float(value)
+    except OverflowError:
+        value = math.inf
+    if not (math.isfinite(value) and (value > low if above else value >= low) and value <= high):
+        bounds = [f"{'>' if above else '>='} {low:g}"] if low > -math.inf else []
+        bounds += [f"<= {high:g}"] if high < math.inf else []
+        limits = "".join(f" and {bound}" for bound in bounds) + (f" {unit}" if unit else "")
+        raise ValueError(f"{name} must be finite{limits}, got {value!r}")
+    return value
+
+
+def _array(name, value, shape=None, low=-math.inf, above=False):
+    """`value` as a float ndarray, if it holds real numbers (not bools, complex or str), all
+    finite and >= low (> low if `above`), with `shape` (a str entry is any length: ("T", 4))."""
+    try:
+        array = np.asarray(value)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"{name} must be an array of real numbers ({error})") from None
+    if array.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must hold real numbers, got an array of dtype {array.dtype}")
+    if shape is not None and (
+        array.ndim != len(shape)
+        or any(isinstance(s, int) and s != n for s, n in zip(shape, array.shape, strict=False))
+    ):
+        wanted = "(" + ", ".join(str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
+        raise ValueError(f"{name} must have shape {wanted}, got {array.shape}")
+    array = array.astype(float)
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite (it holds NaN or inf)")
+    if np.any(array <= low if above else array < low):
+        raise ValueError(f"{name} must be {'>' if above else '>='} {low:g}, got {array.min()!r}")
+    return array
+
 
 def roughness_coefficient(road_class):
     """Degree of roughness Gd(n0) of a road class, in m^3.
@@ -77,30 +128,54 @@ def roughness_coefficient(road_class):
                 f"got {road_class!r}"
             )
         return CLASSES[key]
-    if isinstance(road_class, bool) or not isinstance(road_class, (int, float, np.floating)):
+    if isinstance(road_class, (bool, np.bool_)) or not isinstance(
+        road_class, (int, float, np.integer, np.floating)
+    ):
         raise TypeError(
             f"road_class must be a class letter or Gd(n0) in m^3, got {type(road_class).__name__}"
         )
-    value = float(road_class)
-    if not math.isfinite(value) or value <= 0:
-        raise ValueError(f"road_class as Gd(n0) must be finite and > 0 m^3, got {road_class!r}")
-    return value
+    return _real("road_class as Gd(n0)", road_class, 0.0, 1.0, above=True, unit="m^3")
 
 
 def _positive(name, value):
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
-    value = float(value)
-    if not math.isfinite(value) or value <= 0:
-        raise ValueError(f"{name} must be finite and > 0, got {value!r}")
-    return value
+    return _real(name, value, 0.0, above=True)
 
 
 def _frequencies(name, values):
-    values = np.asarray(values, dtype=float)
-    if not np.all(np.isfinite(values)) or np.any(values <= 0):
-        raise ValueError(f"{name} must be finite and > 0 (the PSD is infinite at 0)")
+    values = _array(name, values)
+    if np.any(values <= 0):
+        raise ValueError(f"{name} must be > 0 (the PSD is infinite at 0), got {values.min()!r}")
     return values
+
+
+def _finite_psd(name, psd):
+    if not np.all(np.isfinite(psd)):
+        raise ValueError(f"{name} is too low: the PSD there overflows to inf")
+    return psd
+
+
+def _band(band):
+    """(n_low, n_high) in cycles/m with 0 < n_low < n_high, both finite."""
+    if isinstance(band, (str, bytes)) or not hasattr(band, "__len__") or len(band) != 2:
+        raise TypeError(f"band must be a pair (n_low, n_high) in cycles/m, got {band!r:.60}")
+    n_low = _real("band[0] (n_low)", band[0], 0.0, above=True, unit="cycles/m")
+    n_high = _real("band[1] (n_high)", band[1], 0.0, above=True, unit="cycles/m")
+    if not n_low < n_high:
+        raise ValueError(f"band must be (n_low, n_high) with n_low < n_high, got {band!r}")
+    return n_low, n_high
+
+
+def _seed(seed):
+    """A seed for numpy.random.default_rng: None, an int >= 0 or a numpy seed object."""
+    if seed is None or isinstance(seed, (np.random.SeedSequence, np.random.BitGenerator)):
+        return seed
+    if isinstance(seed, np.random.Generator):
+        return seed
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
+        raise TypeError(f"seed must be None or a whole number >= 0, got {type(seed).__name__}")
+    if seed < 0:
+        raise ValueError(f"seed must be a whole number >= 0, got {seed!r}")
+    return int(seed)
 
 
 def spatial_psd(n, road_class):
@@ -129,7 +204,7 @@ def spatial_psd(n, road_class):
     """
     n = _frequencies("n", n)
     gd0 = roughness_coefficient(road_class)
-    return gd0 * (n / REFERENCE_SPATIAL_FREQUENCY) ** (-WAVINESS)
+    return _finite_psd("n", gd0 * (n / REFERENCE_SPATIAL_FREQUENCY) ** (-WAVINESS))
 
 
 def temporal_psd(f, speed, road_class):
@@ -164,7 +239,7 @@ def temporal_psd(f, speed, road_class):
     speed = _positive("speed", speed)
     gd0 = roughness_coefficient(road_class)
     n0 = REFERENCE_SPATIAL_FREQUENCY
-    return speed ** (WAVINESS - 1.0) * gd0 * (n0 / f) ** WAVINESS
+    return _finite_psd("f", speed ** (WAVINESS - 1.0) * gd0 * (n0 / f) ** WAVINESS)
 
 
 def coherence(f, speed, cutoff=0.2):
@@ -195,12 +270,11 @@ def coherence(f, speed, cutoff=0.2):
     >>> float(coherence(0.2 * 10.0, speed=10.0))
     0.5
     """
-    f = np.asarray(f, dtype=float)
-    if not np.all(np.isfinite(f)) or np.any(f < 0):
-        raise ValueError("f must be finite and >= 0 Hz")
+    f = _array("f", f, low=0.0)
     speed = _positive("speed", speed)
     cutoff = _positive("cutoff", cutoff)
-    return cutoff**2 / (cutoff**2 + (f / speed) ** 2)
+    with np.errstate(over="ignore"):  # (f / speed)^2 = inf gives 0, the right limit
+        return cutoff**2 / (cutoff**2 + (f / speed) ** 2)
 
 
 @dataclass(frozen=True)
@@ -273,16 +347,17 @@ def _check_grid(speed, duration, dt, band):
     dt = _positive("dt", dt)
     if dt >= duration:
         raise ValueError(f"dt must be below duration: dt={dt} s, duration={duration} s")
+    if duration / dt > MAX_SAMPLES:
+        raise ValueError(
+            f"duration/dt = {duration / dt:.3g} samples is too large: at most {MAX_SAMPLES:.0e} "
+            "(shorten duration, or stream a long run with bajanb.endurance.ride_statistics)"
+        )
     steps = round(duration / dt)
     if abs(steps * dt - duration) > 1e-9 * duration:
         raise ValueError(
             f"duration must be a whole number of steps dt: duration/dt = {duration / dt!r}"
         )
-    n_low, n_high = (float(x) for x in band)
-    if not (0 < n_low < n_high and math.isfinite(n_high)):
-        raise ValueError(
-            f"band must be (n_low, n_high) cycles/m with 0 < n_low < n_high, got {band}"
-        )
+    n_low, n_high = _band(band)
     if n_high * speed >= 1.0 / (2.0 * dt):
         largest = 1.0 / (2.0 * n_high * speed)
         raise ValueError(
@@ -331,8 +406,11 @@ def road_lines(
     RoadLines
     """
     speed, duration, dt, _, (n_low, n_high) = _check_grid(speed, duration, dt, band)
-    if eq5 not in ("corrected", "printed"):
+    if not isinstance(eq5, str) or eq5 not in ("corrected", "printed"):
         raise ValueError(f"eq5 must be 'corrected' or 'printed', got {eq5!r}")
+    seed = _seed(seed)
+    cutoff = _positive("cutoff", cutoff)
+    roughness_coefficient(road_class)
     df = 1.0 / duration
     k = np.arange(math.ceil(n_low * speed * duration), math.floor(n_high * speed * duration) + 1)
     k = k[k >= 1]
@@ -475,13 +553,11 @@ def delay(signal, dt, lag):
     >>> bool(np.allclose(d[t >= 0.0123], np.sin(2 * np.pi * 3 * (t[t >= 0.0123] - 0.0123))))
     True
     """
-    signal = np.asarray(signal, dtype=float)
-    if signal.ndim != 1 or signal.size < 2:
+    signal = _array("signal", signal, shape=("T",))
+    if signal.size < 2:
         raise ValueError("signal must be 1-D with at least 2 samples")
     dt = _positive("dt", dt)
-    lag = float(lag)
-    if not math.isfinite(lag) or lag < 0:
-        raise ValueError(f"lag must be finite and >= 0 s, got {lag!r}")
+    lag = _real("lag", lag, 0.0, unit="s")
     steps = signal.size
     spectrum = np.fft.rfft(signal)
     f = np.fft.rfftfreq(steps, dt)
@@ -526,6 +602,10 @@ def wheel_inputs(profile, wheelbase):
     if not isinstance(profile, RoadProfile):
         raise TypeError(f"profile must be a RoadProfile, got {type(profile).__name__}")
     wheelbase = _positive("wheelbase", wheelbase)
+    _positive("profile.speed", profile.speed)
+    _positive("profile.dt", profile.dt)
+    for name in ("t", "right", "left", "right_rate", "left_rate"):
+        _array(f"profile.{name}", getattr(profile, name), shape=(len(profile.t),))
     lag = wheelbase / profile.speed
     if lag >= profile.duration:
         raise ValueError(
