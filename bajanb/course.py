@@ -17,7 +17,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .road import ISO_BAND, REFERENCE_SPATIAL_FREQUENCY, roughness_coefficient
+from .road import (
+    ISO_BAND,
+    REFERENCE_SPATIAL_FREQUENCY,
+    _array,
+    _band,
+    _real,
+    _seed,
+    roughness_coefficient,
+)
 
 
 @dataclass(frozen=True)
@@ -41,15 +49,13 @@ class Section:
     speed: float
 
     def __post_init__(self):
+        if not isinstance(self.name, str):
+            raise TypeError(f"name must be a str, got {type(self.name).__name__}")
         roughness_coefficient(self.road_class)
-        for field in ("length", "speed"):
-            value = getattr(self, field)
-            if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise TypeError(f"section {self.name!r}: {field} must be a number")
-            if not math.isfinite(value) or value <= 0:
-                raise ValueError(
-                    f"section {self.name!r}: {field} must be finite and > 0, got {value!r}"
-                )
+        for field, high, unit in (("length", 1e7, "m"), ("speed", 1e3, "m/s")):
+            name = f"section {self.name!r}: {field}"
+            value = _real(name, getattr(self, field), 0.0, high, above=True, unit=unit)
+            object.__setattr__(self, field, value)
 
 
 @dataclass(frozen=True)
@@ -74,6 +80,7 @@ class Course:
                 raise TypeError(f"sections must hold Section objects, got {type(section).__name__}")
         object.__setattr__(self, "sections", tuple(self.sections))
         shortest = min(s.length for s in self.sections)
+        object.__setattr__(self, "transition", _real("transition", self.transition, 0.0))
         if not (math.isfinite(self.transition) and 0 <= self.transition <= shortest):
             raise ValueError(
                 f"transition must be between 0 and the shortest section ({shortest} m)"
@@ -180,8 +187,21 @@ def course_road(course, seed=0, dx=0.01, cutoff=0.2, band=ISO_BAND):
     """
     if not isinstance(course, Course):
         raise TypeError(f"course must be a Course, got {type(course).__name__}")
-    if not (math.isfinite(dx) and 0 < dx < 1 / (4 * band[1])):
+    seed = _seed(seed)
+    cutoff = _real("cutoff", cutoff, 0.0, above=True, unit="cycles/m")
+    band = _band(band)
+    dx = _real("dx", dx, 0.0, above=True, unit="m")
+    if not dx < 1 / (4 * band[1]):
         raise ValueError(f"dx must be in (0, {1 / (4 * band[1]):.4g}) m")
+    if course.lap_length / dx > 5e7:
+        raise ValueError(
+            f"course lap_length / dx = {course.lap_length / dx:.3g} points is too many (5e7)"
+        )
+    if course.lap_length * band[1] < 1:
+        raise ValueError(
+            f"course lap_length = {course.lap_length:g} m is too short for the road band: no "
+            f"wavelength up to 1/n_high = {1 / band[1]:.3g} m fits in one lap"
+        )
     points = round(course.lap_length / dx)
     dx = course.lap_length / points
     k = np.arange(
@@ -211,7 +231,9 @@ def course_road(course, seed=0, dx=0.01, cutoff=0.2, band=ISO_BAND):
 
 def position(course, t):
     """Distance travelled x(t) in m (not wrapped) and speed in m/s at times t (s)."""
-    t = np.asarray(t, dtype=float)
+    if not isinstance(course, Course):
+        raise TypeError(f"course must be a Course, got {type(course).__name__}")
+    t = _array("t", t)
     durations = np.array([s.length / s.speed for s in course.sections])
     starts = np.concatenate([[0.0], np.cumsum(durations)[:-1]])
     offsets = np.concatenate([[0.0], np.cumsum([s.length for s in course.sections])[:-1]])
@@ -258,6 +280,10 @@ def course_wheel_inputs(road, t, wheelbase):
     x : ndarray, shape (T,)
         Distance travelled by the front axle, m.
     """
+    if not isinstance(road, CourseRoad):
+        raise TypeError(f"road must be a CourseRoad, got {type(road).__name__}")
+    t = _array("t", t, shape=("T",))
+    wheelbase = _real("wheelbase", wheelbase, 0.0, above=True, unit="m")
     x, speed = position(road.course, t)
     front, front_slope = _hermite(road, x)
     rear, rear_slope = _hermite(road, x - wheelbase)  # the car is rigid: one speed
@@ -269,6 +295,9 @@ def course_wheel_inputs(road, t, wheelbase):
 
 def section_at(course, x):
     """Index of the section at distance x (m, any lap)."""
+    if not isinstance(course, Course):
+        raise TypeError(f"course must be a Course, got {type(course).__name__}")
+    x = _array("x", x)
     ends = np.cumsum([s.length for s in course.sections])
     return np.searchsorted(ends, np.asarray(x) % course.lap_length, side="right").clip(
         0, len(course.sections) - 1

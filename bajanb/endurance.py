@@ -28,9 +28,17 @@ from .comfort import (
 from .course import Course, Section, course_road, course_wheel_inputs, section_at
 from .fullcar import BAJA, FullCarParameters, _links, matrices, road_forces, tire_forces
 from .integration import modal_recurrence
+from .road import _real
 
 STATIONARY_LAP_MAX = 20_000.0
 """Longest lap (m) synthesised for a single road class; longer runs repeat it."""
+
+MIN_CHUNK_STEPS = 4096
+"""Shorter chunks are merged up to this many steps: the answer does not depend on the
+chunking, and a chunk's fixed cost then stays small against its arithmetic."""
+
+MAX_STEPS = 1_000_000_000
+"""Most time steps of one :func:`ride_statistics` run (11.6 days at dt = 1 ms)."""
 
 
 @dataclass(frozen=True)
@@ -214,8 +222,7 @@ def _as_course(course_or_road_class, speed, duration):
         return course_or_road_class
     if speed is None:
         raise ValueError("speed (m/s) is needed for a single road class")
-    if not (isinstance(speed, (int, float)) and math.isfinite(speed) and speed > 0):
-        raise ValueError(f"speed must be finite and > 0 m/s, got {speed!r}")
+    speed = _real("speed", speed, 0.0, 1e3, above=True, unit="m/s")
     length = min(speed * duration, STATIONARY_LAP_MAX)
     return Course((Section("road", course_or_road_class, length, float(speed)),), transition=0.0)
 
@@ -246,7 +253,8 @@ def ride_statistics(
     seed : int, optional
         Road seed.
     chunk : float, optional
-        Chunk length in s, a whole number of steps.
+        Chunk length in s, a whole number of steps (chunks under 4096 steps are merged up to
+        that: the answer does not depend on the chunking).
     progress : bool, optional
         Show a progress bar (ipywidgets in a notebook, text on a terminal).
 
@@ -266,15 +274,29 @@ def ride_statistics(
     """
     if not isinstance(params, FullCarParameters):
         raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
-    for name, value in (("duration", duration), ("dt", dt), ("chunk", chunk)):
-        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-            raise ValueError(f"{name} must be finite and > 0 s, got {value!r}")
+    duration = _real("duration", duration, 0.0, above=True, unit="s")
+    dt = _real("dt", dt, 0.0, above=True, unit="s")
+    chunk = _real("chunk", chunk, 0.0, above=True, unit="s")
+    if duration / dt > MAX_STEPS:
+        raise ValueError(
+            f"duration/dt = {duration / dt:.3g} steps is too many: at most {MAX_STEPS:.0e}"
+        )
     steps = round(duration / dt)
-    if steps < 2:
-        raise ValueError(f"duration must be at least two steps dt, got {duration} s")
+    if abs(steps * dt - duration) > 1e-9 * duration:
+        raise ValueError(
+            f"duration must be a whole number of steps dt: duration/dt = {duration / dt!r}"
+        )
+    if steps * dt < 1.0 + 16 * dt:
+        raise ValueError(
+            f"duration must cover the 1 s MTVV window and the weighting's lag, "
+            f"at least {1.0 + 16 * dt:.6g} s; got {duration!r} s"
+        )
+    if chunk / dt > MAX_STEPS:
+        raise ValueError(f"chunk/dt = {chunk / dt:.3g} steps is too many: at most {MAX_STEPS:.0e}")
     chunk_steps = round(chunk / dt)
     if chunk_steps < 1 or abs(chunk_steps * dt - chunk) > 1e-9 * chunk:
         raise ValueError(f"chunk must be a whole multiple of dt: chunk/dt = {chunk / dt!r}")
+    chunk_steps = max(chunk_steps, MIN_CHUNK_STEPS)  # same answer, less overhead
     course = _as_course(course_or_road_class, speed, duration)
     fs = 1.0 / dt
     if 2.83 * course.top_speed >= fs / 2:

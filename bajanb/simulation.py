@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -22,8 +23,35 @@ from .fullcar import (
     tire_stiffness,
 )
 from .integration import newmark
-from .road import road_profile, wheel_inputs
+from .road import _real, road_profile, wheel_inputs
 from .wheelhop import BumpStops, newmark_contact
+
+MAX_STEPS = 10_000_000
+"""Most time steps :func:`simulate` keeps in memory (about 4 GB of results); stream longer
+runs with :func:`bajanb.endurance.ride_statistics`."""
+
+ANGLE_LIMIT = 0.2
+"""Largest |pitch| and |roll| (rad, 11.5 degrees) where the small-angle model of Eq. 7 holds:
+sin and tan are within 1.4 % and cos within 2 % of their small-angle forms."""
+
+
+class Validity(NamedTuple):
+    """Whether a run stayed where the small-angle model holds (see :data:`ANGLE_LIMIT`).
+
+    Attributes
+    ----------
+    small_angles : bool
+        True if |pitch| and |roll| stayed at or below `angle_limit` all run.
+    max_pitch, max_roll : float
+        Largest |pitch| and |roll| in rad.
+    angle_limit : float
+        rad.
+    """
+
+    small_angles: bool
+    max_pitch: float
+    max_roll: float
+    angle_limit: float
 
 
 class DofResponse(NamedTuple):
@@ -83,6 +111,8 @@ class SimulationResult:
         m/s.
     dt : float
         s.
+    validity : Validity or None
+        Whether the run stayed in the small-angle model's range (None if not checked).
     """
 
     t: np.ndarray
@@ -99,6 +129,7 @@ class SimulationResult:
     tire_contact: str = "linear"
     dof_names: tuple = DOF_NAMES
     wheel_names: tuple = WHEEL_NAMES
+    validity: Validity | None = None
 
     @property
     def suspension_travel(self):
@@ -164,7 +195,16 @@ def simulate(
     """
     if not isinstance(params, FullCarParameters):
         raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
-    if tire_contact not in ("linear", "unilateral"):
+    duration = _real("duration", duration, 0.0, above=True, unit="s")
+    dt = _real("dt", dt, 0.0, above=True, unit="s")
+    if duration / dt > MAX_STEPS:
+        raise ValueError(
+            f"duration/dt = {duration / dt:.3g} steps is too many to keep: at most "
+            f"{MAX_STEPS:.0e} (stream a long run with bajanb.endurance.ride_statistics)"
+        )
+    if not isinstance(method, str) or method not in ("fast", "textbook"):
+        raise ValueError(f"method must be 'fast' or 'textbook', got {method!r}")
+    if not isinstance(tire_contact, str) or tire_contact not in ("linear", "unilateral"):
         raise ValueError(f"tire_contact must be 'linear' or 'unilateral', got {tire_contact!r}")
     if bump_stops is not None and not isinstance(bump_stops, BumpStops):
         raise TypeError(f"bump_stops must be a BumpStops or None, got {type(bump_stops).__name__}")
@@ -197,6 +237,16 @@ def simulate(
             stops=bump_stops,
             method=method,
         )
+    pitch, roll = float(np.abs(u[:, 2]).max()), float(np.abs(u[:, 3]).max())
+    validity = Validity(max(pitch, roll) <= ANGLE_LIMIT, pitch, roll, ANGLE_LIMIT)
+    if tire_contact == "unilateral" and not validity.small_angles:
+        warnings.warn(
+            f"the car pitched up to {pitch:.3g} rad and rolled up to {roll:.3g} rad, beyond "
+            f"the small-angle model's limit of {ANGLE_LIMIT} rad: the result is not physical "
+            "(result.validity records it)",
+            RuntimeWarning,
+            stacklevel=2,
+        )
     return SimulationResult(
         profile.t,
         u,
@@ -210,4 +260,5 @@ def simulate(
         profile.dt,
         force,
         tire_contact,
+        validity=validity,
     )

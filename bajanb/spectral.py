@@ -25,9 +25,33 @@ from .fullcar import (
     tire_damping,
     tire_stiffness,
 )
-from .road import ISO_BAND, coherence, roughness_coefficient, temporal_psd
+from .road import (
+    ISO_BAND,
+    _array,
+    _band,
+    _real,
+    coherence,
+    roughness_coefficient,
+    temporal_psd,
+)
+from .simulation import dof_index
 
 WHEEL_DOF = slice(4, 8)
+
+MAX_SPEED = 1000.0
+"""Highest vehicle speed (m/s) of the frequency-domain functions: wide, but physical."""
+
+MAX_POINTS = 100_000
+"""Most frequencies :func:`spectral_response` evaluates (about 100 MB per 1e5 points)."""
+
+
+def _check_params(params):
+    if not isinstance(params, FullCarParameters):
+        raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
+
+
+def _speed(speed):
+    return _real("speed", speed, 0.0, MAX_SPEED, above=True, unit="m/s")
 
 
 def receptance(f, params=BAJA):
@@ -55,18 +79,30 @@ def receptance(f, params=BAJA):
     >>> np.round(H[0].sum(axis=1).real, 9).tolist()
     [1.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
     """
-    if not isinstance(params, FullCarParameters):
-        raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
-    f = np.atleast_1d(np.asarray(f, dtype=float))
-    if f.ndim != 1 or not np.all(np.isfinite(f)) or np.any(f < 0):
-        raise ValueError("f must be a 1-D array of finite frequencies >= 0 Hz")
+    _check_params(params)
+    f = np.atleast_1d(_array("f", f, low=0.0))
+    if f.ndim != 1:
+        raise ValueError(f"f must be a 1-D array of frequencies >= 0 Hz, got shape {f.shape}")
     M, C, K = matrices(params)
     omega = 2 * np.pi * f[:, None, None]
-    dynamic = K - omega**2 * M + 1j * omega * C  # (F, 8, 8)
+    # above 1e100 rad/s both sides are divided by omega^2, so that nothing overflows
+    divide = np.where(omega > 1e100, omega, 1.0)
+    ratio = omega / divide
+    with np.errstate(over="ignore"):
+        divide2 = divide**2
+    dynamic = K / divide2 - ratio**2 * M + 1j * (ratio / divide) * C  # (F, 8, 8)
     coupling = np.zeros((f.size, 8, 4), dtype=complex)
-    tires = tire_stiffness(params) + 1j * omega[:, 0, :] * tire_damping(params)  # (F, 4)
+    kt, ct = tire_stiffness(params), tire_damping(params)
+    tires = kt / divide2[:, 0, :] + 1j * (ratio / divide)[:, 0, :] * ct  # (F, 4)
     coupling[:, 4 + np.arange(4), np.arange(4)] = tires
-    return np.linalg.solve(dynamic, coupling)
+    try:
+        return np.linalg.solve(dynamic, coupling)
+    except np.linalg.LinAlgError:
+        raise ValueError(
+            "params describe a car with no static equilibrium (singular K: a zero seat, "
+            "suspension or tire stiffness leaves a part unsupported), so its receptance at "
+            "f = 0 is undefined"
+        ) from None
 
 
 def wheel_input_spectrum(f, speed, road_class, wheelbase, cutoff=0.2, band=ISO_BAND):
@@ -87,7 +123,11 @@ def wheel_input_spectrum(f, speed, road_class, wheelbase, cutoff=0.2, band=ISO_B
     >>> bool(np.allclose(S[0], S[0].conj().T))  # Hermitian
     True
     """
-    f = np.atleast_1d(np.asarray(f, dtype=float))
+    f = np.atleast_1d(_array("f", f, low=0.0))
+    speed = _speed(speed)
+    roughness_coefficient(road_class)
+    wheelbase = _real("wheelbase", wheelbase, 0.0, above=True, unit="m")
+    band = _band(band)
     gd = np.zeros_like(f)
     inside = (f >= band[0] * speed) & (f <= band[1] * speed) & (f > 0)
     gd[inside] = temporal_psd(f[inside], speed, road_class)
@@ -178,11 +218,17 @@ def spectral_response(
     2.0
     """
     roughness_coefficient(road_class)
-    if not np.isfinite(speed) or speed <= 0:
-        raise ValueError(f"speed must be finite and > 0 m/s, got {speed!r}")
-    if curve is not None and curve not in ("Wk", "Wd", "Wf"):
+    speed = _speed(speed)
+    _check_params(params)
+    if curve is not None and (not isinstance(curve, str) or curve not in ("Wk", "Wd", "Wf")):
         raise ValueError(f"curve must be 'Wk', 'Wd', 'Wf' or None, got {curve!r}")
-    f = _grid(speed, band, points)
+    if isinstance(points, (bool, np.bool_)) or not isinstance(points, (int, np.integer)):
+        raise TypeError(f"points must be a whole number, got {type(points).__name__}")
+    if not 2 <= points <= MAX_POINTS:
+        raise ValueError(f"points must be from 2 to {MAX_POINTS} frequencies, got {points!r}")
+    _real("cutoff", cutoff, 0.0, above=True, unit="cycles/m")
+    band = _band(band)
+    f = _grid(speed, band, int(points))
     H = receptance(f, params)
     S = wheel_input_spectrum(f, speed, road_class, params.wheelbase, cutoff, band)
     response = H @ S @ np.conj(np.swapaxes(H, 1, 2))  # (F, 8, 8)
@@ -244,6 +290,20 @@ def comfort_map(road_classes, speeds, params=BAJA, curve="Wk", dof=0):
     >>> m.shape, bool(np.allclose(m[1] / m[0], 2))
     ((3, 2), True)
     """
+    if isinstance(dof, str):
+        dof = dof_index(dof)
+    elif isinstance(dof, (bool, np.bool_)) or not isinstance(dof, (int, np.integer)):
+        raise TypeError(f"dof must be a DoF name or a column 0..7, got {type(dof).__name__}")
+    elif not 0 <= dof < 8:
+        raise ValueError(f"dof must be a DoF name or a column 0..7, got {dof!r}")
+    if isinstance(road_classes, (int, float, np.number)) or not hasattr(road_classes, "__iter__"):
+        raise TypeError("road_classes must be a sequence of classes (e.g. 'ABC') or Gd(n0)")
+    if isinstance(speeds, str) or not hasattr(speeds, "__iter__"):
+        raise TypeError("speeds must be a sequence of speeds in m/s")
+    speeds = [_speed(v) for v in speeds]
+    road_classes = list(road_classes)
+    if not road_classes or not speeds:
+        raise ValueError("road_classes and speeds must not be empty")
     reference = "A"
     per_speed = np.array(
         [
