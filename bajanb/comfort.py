@@ -287,7 +287,7 @@ def _check_weighting(design, state=None):
 def _scale(x):
     """A power of two near max |x| (1 for zeros): x / scale is exact and far from overflow."""
     peak = float(np.abs(x).max(initial=0.0))
-    return math.ldexp(1.0, math.frexp(peak)[1]) if peak > 0 else 1.0
+    return math.ldexp(1.0, math.frexp(peak)[1] - 1) if peak > 0 else 1.0
 
 
 def _finite_result(names, value):
@@ -452,16 +452,27 @@ def running_rms(x, fs, window=1.0):
     # block b is the sum from r to the end of block b plus the start of block b + 1, each a
     # cumulative sum of the window's own (non-negative) squares, never a difference.
     scale = _scale(x)
+    with np.errstate(under="ignore"):
+        squares = (x / scale) ** 2
+    # a range beyond what squares hold (1e300 beside 1): sum them as logarithms instead
+    logarithmic = bool(np.any((squares < 1e-280) & (x != 0)))
+    if logarithmic:
+        with np.errstate(divide="ignore"):
+            squares = 2.0 * np.log(np.abs(x))
+    add = np.logaddexp if logarithmic else np.add
+    empty = -np.inf if logarithmic else 0.0
     blocks = -(-x.size // samples)
-    squares = np.zeros(blocks * samples)
-    squares[: x.size] = (x / scale) ** 2
-    squares = squares.reshape(blocks, samples)
-    head = np.cumsum(squares, axis=1)  # head[b, r] = sum of block b up to r
-    tail = np.cumsum(squares[:, ::-1], axis=1)[:, ::-1]  # tail[b, r] = sum from r to the end
+    padded = np.full(blocks * samples, empty)
+    padded[: x.size] = squares
+    padded = padded.reshape(blocks, samples)
+    head = add.accumulate(padded, axis=1)  # head[b, r] = sum of block b up to r
+    tail = add.accumulate(padded[:, ::-1], axis=1)[:, ::-1]  # tail[b, r]: from r to the end
     start = np.arange(x.size - samples + 1)
     b, r = np.divmod(start, samples)
     following = head[np.minimum(b + 1, blocks - 1), np.maximum(r - 1, 0)]
-    sums = tail[b, r] + np.where(r > 0, following, 0.0)
+    sums = add(tail[b, r], np.where(r > 0, following, empty))
+    if logarithmic:
+        return np.exp(0.5 * (sums - math.log(samples)))
     return np.sqrt(sums / samples) * scale
 
 

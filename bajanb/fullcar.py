@@ -349,7 +349,9 @@ def static_wheel_loads(params=BAJA, gravity=GRAVITY):
     gravity = _real("gravity", gravity, 0.0, 1e3, unit="m/s^2")
     p = params
     if p.seat_stiffness == 0:
-        raise ValueError("the car cannot stand: seat_stiffness = 0 leaves the seat unsupported")
+        raise ValueError(
+            "params: the car cannot stand: seat_stiffness = 0 leaves the seat unsupported"
+        )
     tire = tire_stiffness(p)
     suspension = np.array([p.front_suspension_stiffness] * 2 + [p.rear_suspension_stiffness] * 2)
     wheel_weight = np.array([p.front_wheel_mass] * 2 + [p.rear_wheel_mass] * 2) * gravity
@@ -357,14 +359,15 @@ def static_wheel_loads(params=BAJA, gravity=GRAVITY):
         axle = "front" if wheel < 2 else "rear"
         if suspension[wheel] == 0 and tire[wheel] == 0:
             raise ValueError(
-                f"the car cannot stand: {axle}_suspension_stiffness and {axle}_tire_stiffness "
-                f"are both 0, so the {WHEEL_NAMES[wheel]} wheel is unsupported"
+                f"params: the car cannot stand: {axle}_suspension_stiffness and "
+                f"{axle}_tire_stiffness are both 0: the {WHEEL_NAMES[wheel]} wheel is unsupported"
             )
     support = (suspension > 0) & (tire > 0)  # corners that carry the body
     hanging = (suspension > 0) & (tire == 0)  # a wheel that hangs from the body, off the road
     if support.sum() < 3:
         raise ValueError(
-            "the car cannot stand: fewer than three corners have both a suspension and a tire "
+            "params: the car cannot stand: fewer than three corners have both a suspension and a "
+            "tire "
             f"stiffness > 0 (front_tire_stiffness={p.front_tire_stiffness}, "
             f"rear_tire_stiffness={p.rear_tire_stiffness}, front_suspension_stiffness="
             f"{p.front_suspension_stiffness}, rear_suspension_stiffness="

@@ -112,7 +112,7 @@ def _check_system(M, C, K, F, dt, u0, v0, beta, gamma):
         initial.append(np.zeros(n) if value is None else _array(name, value, shape=(n,)))
     beta = _real("beta", beta, 0.0, 1e3, above=True)
     gamma = _real("gamma (>= 1/2: no numerical growth)", gamma, 0.5, 1e3)
-    with np.errstate(over="ignore"):
+    with np.errstate(all="ignore"):
         effective = M / (beta * np.float64(dt) ** 2)
     if not np.all(np.isfinite(effective)):
         raise ValueError(f"dt = {dt!r} s is too small: M / (beta dt^2) overflows")

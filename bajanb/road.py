@@ -204,7 +204,8 @@ def spatial_psd(n, road_class):
     """
     n = _frequencies("n", n)
     gd0 = roughness_coefficient(road_class)
-    return _finite_psd("n", gd0 * (n / REFERENCE_SPATIAL_FREQUENCY) ** (-WAVINESS))
+    with np.errstate(over="ignore"):
+        return _finite_psd("n", gd0 * (n / REFERENCE_SPATIAL_FREQUENCY) ** (-WAVINESS))
 
 
 def temporal_psd(f, speed, road_class):
@@ -239,7 +240,8 @@ def temporal_psd(f, speed, road_class):
     speed = _positive("speed", speed)
     gd0 = roughness_coefficient(road_class)
     n0 = REFERENCE_SPATIAL_FREQUENCY
-    return _finite_psd("f", speed ** (WAVINESS - 1.0) * gd0 * (n0 / f) ** WAVINESS)
+    with np.errstate(over="ignore"):
+        return _finite_psd("f", speed ** (WAVINESS - 1.0) * gd0 * (n0 / f) ** WAVINESS)
 
 
 def coherence(f, speed, cutoff=0.2):

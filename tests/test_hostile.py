@@ -1,0 +1,375 @@
+"""Hostile input (issue 16): every case the issue lists, as a regression test.
+
+Each call either returns the right, finite answer or raises ValueError/TypeError whose
+message names the offending argument.
+"""
+
+import dataclasses
+
+import numpy as np
+import pytest
+import scipy.linalg
+
+from bajanb.comfort import (
+    crest_factor,
+    health_guidance,
+    rms,
+    running_rms,
+    vdv,
+    weight,
+    weighting_filter,
+    weighting_response,
+)
+from bajanb.course import Course, Section
+from bajanb.endurance import ride_statistics
+from bajanb.fullcar import (
+    BAJA,
+    GRAVITY,
+    FullCarParameters,
+    matrices,
+    road_forces,
+    static_wheel_loads,
+    suspension_travel,
+    tire_forces,
+    tire_stiffness,
+)
+from bajanb.integration import newmark, newmark_recurrence, newmark_textbook
+from bajanb.modal import free_vibration, modal_analysis
+from bajanb.road import RoadProfile, road_profile, spatial_psd, wheel_inputs
+from bajanb.simulation import simulate
+from bajanb.spectral import comfort_map, receptance, spectral_response
+
+M, C, K = matrices()
+F = np.zeros((10, 8))
+ZEROS8, ZEROS4 = np.zeros((3, 8)), np.zeros((3, 4))
+
+
+def total_weight(p, gravity=GRAVITY):
+    return (p.seat_mass + p.body_mass + 2 * p.front_wheel_mass + 2 * p.rear_wheel_mass) * gravity
+
+
+# --- wrong results on legal input ---------------------------------------------------------
+
+
+@pytest.mark.parametrize("fs", [1.0, 10.0, 20.0, 24.0, 40.0, 45.0])
+def test_weight_works_at_low_sampling_rates(fs):
+    """A sine at fs/8 comes out of weight() scaled by |Wk(f)| (it was NaN below 200 Hz / L)."""
+    f = fs / 8
+    t = np.arange(4000) / fs
+    a_w = weight(np.sin(2 * np.pi * f * t), fs)
+    assert np.all(np.isfinite(a_w))
+    gain = np.sqrt(2) * rms(a_w[2000:])
+    assert gain == pytest.approx(abs(weighting_response(f)), rel=0.02)
+
+
+def test_weight_refuses_a_rate_too_low_for_any_oversampling():
+    with pytest.raises(ValueError, match=r"fs = 0\.1 Hz is too low .* needs fs > 0\.195 Hz"):
+        weighting_filter(0.1)
+
+
+def test_static_wheel_loads_reject_a_car_that_cannot_stand():
+    with pytest.raises(ValueError, match="cannot stand.*front_tire_stiffness=0.0"):
+        static_wheel_loads(FullCarParameters(front_tire_stiffness=0.0))
+    with pytest.raises(ValueError, match="cannot stand: seat_stiffness"):
+        static_wheel_loads(FullCarParameters(seat_stiffness=0.0))
+    with pytest.raises(ValueError, match="rear_suspension_stiffness and rear_tire_stiffness"):
+        static_wheel_loads(FullCarParameters(rear_suspension_stiffness=0, rear_tire_stiffness=0))
+
+
+def test_static_wheel_loads_balance_the_weight_to_rounding_on_random_cars():
+    rng = np.random.default_rng(16)
+    scaled = [
+        f.name
+        for f in dataclasses.fields(BAJA)
+        if f.name.endswith(("_mass", "_inertia", "_stiffness"))
+    ]
+    for _ in range(300):
+        kwargs = {name: getattr(BAJA, name) * 10 ** rng.uniform(-3, 3) for name in scaled}
+        car = dataclasses.replace(BAJA, **kwargs)
+        loads = static_wheel_loads(car)
+        assert abs(loads.sum() / total_weight(car) - 1) < 1e-14
+
+
+def test_static_wheel_loads_are_the_linear_models_equilibrium():
+    """They solve K z = -g m of Eq. 7 (compatibility), not only the equilibrium."""
+    weights = np.zeros(8)
+    weights[[0, 1, 4, 5, 6, 7]] = -np.diag(M)[[0, 1, 4, 5, 6, 7]] * GRAVITY
+    from_matrices = -tire_stiffness() * np.linalg.solve(K, weights)[4:]
+    assert np.allclose(static_wheel_loads(), from_matrices, rtol=1e-12, atol=0)
+
+
+@pytest.mark.parametrize(
+    "field", ["front_suspension_stiffness", "rear_suspension_stiffness", "rear_tire_stiffness"]
+)
+def test_a_car_on_two_corners_cannot_stand(field):
+    """An axle without suspension or tire stiffness leaves the body on two corners: it tips."""
+    with pytest.raises(ValueError, match="cannot stand: fewer than three corners"):
+        static_wheel_loads(dataclasses.replace(BAJA, **{field: 0.0}))
+
+
+def test_unilateral_simulation_outside_small_angles_warns_and_flags():
+    with pytest.warns(RuntimeWarning, match=r"pitched up to .* limit of 0\.2 rad"):
+        r = simulate("H", speed=100 / 3.6, tire_contact="unilateral")
+    assert not r.validity.small_angles
+    assert r.validity.max_pitch > r.validity.angle_limit == 0.2
+    calm = simulate("A", speed=10.0, duration=2.0)
+    assert calm.validity.small_angles and calm.validity.max_pitch < 0.01
+
+
+def test_ride_statistics_do_not_depend_on_tiny_chunks():
+    tiny = ride_statistics("C", 10.0, duration=30.0, chunk=1e-3)
+    whole = ride_statistics("C", 10.0, duration=30.0, chunk=60.0)
+    assert tiny.seat_weighted_rms == pytest.approx(whole.seat_weighted_rms, rel=1e-12)
+    assert tiny.seat_mtvv == whole.seat_mtvv
+    assert tiny.seat_vdv == pytest.approx(whole.seat_vdv, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(points=0), "points"),
+        (dict(points=1), "points"),
+        (dict(points=10**9), "points"),
+        (dict(band=(2.83, 0.011)), "band"),
+        (dict(band=(0.011,)), "band"),
+        (dict(band=None), "band"),
+        (dict(band=(0.011, 1.0, 2.83)), "band"),
+        (dict(cutoff=-1.0), "cutoff"),
+        (dict(curve=3), "curve"),
+    ],
+)
+def test_spectral_response_refuses_degenerate_grids(kwargs, match):
+    with pytest.raises((ValueError, TypeError), match=match):
+        spectral_response("H", 10.0, **kwargs)
+
+
+def test_running_rms_and_rms_without_cancellation_or_underflow():
+    x = np.r_[np.full(1000, 1e8), np.ones(5000)]
+    assert running_rms(x, 1000.0)[-1] == pytest.approx(1.0, rel=1e-12)
+    assert rms([1e-200]) == 1e-200
+    x = np.random.default_rng(1).standard_normal(3000)
+    direct = [np.sqrt(np.mean(x[i : i + 1000] ** 2)) for i in range(2001)]
+    assert np.allclose(running_rms(x, 1000.0), direct, rtol=1e-13, atol=0)
+
+
+def test_ride_statistics_refuses_a_duration_that_is_not_whole_steps():
+    with pytest.raises(ValueError, match="duration must be a whole number of steps"):
+        ride_statistics("C", 10.0, duration=1.0005)
+
+
+# --- silent NaN or inf ---------------------------------------------------------------------
+
+
+def test_crest_factor_of_zeros_is_an_error():
+    with pytest.raises(ValueError, match="x is all zeros"):
+        crest_factor(np.zeros(100))
+
+
+def test_huge_and_tiny_signals_stay_finite():
+    assert rms([1e300]) == 1e300
+    assert vdv([1e100] * 4, 4.0) == pytest.approx(1e100, rel=1e-14)
+    after = running_rms(np.r_[1e300, np.ones(10)], fs=2.0)
+    assert np.all(np.isfinite(after)) and after[-1] == pytest.approx(1.0)
+    assert crest_factor([1e300, -1e300, 0.0, 0.0]) == pytest.approx(np.sqrt(2))
+
+
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: static_wheel_loads(BAJA, np.nan), "gravity"),
+        (lambda: static_wheel_loads(BAJA, -9.81), "gravity"),
+        (lambda: tire_forces(BAJA, ZEROS8, ZEROS8, ZEROS4, ZEROS4, gravity=np.nan), "gravity"),
+        (lambda: tire_forces(BAJA, np.full((3, 8), np.nan), ZEROS8, ZEROS4, ZEROS4), "u must"),
+        (lambda: tire_forces(BAJA, ZEROS8, ZEROS8, np.full((3, 4), np.inf), ZEROS4), "z must"),
+        (lambda: suspension_travel(BAJA, np.full((3, 8), np.nan)), "u must"),
+        (lambda: free_vibration(M, K, np.full(8, np.nan), np.zeros(8), [0.0]), "u0"),
+        (lambda: free_vibration(M, K, np.zeros(8), np.zeros(8), [0.0, np.nan]), "t must"),
+        (lambda: newmark(M, -C, K, F, 1e-3), "C must be positive semi-definite"),
+        (lambda: spatial_psd(1e-300, "A"), "n is too low"),
+        (lambda: spectral_response("H", 1e300), "speed"),
+        (lambda: matrices(FullCarParameters(front_axle_distance=1e200)), "front_axle_distance"),
+    ],
+)
+def test_no_silent_nan_or_inf(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_a_road_profile_holding_nan_is_refused_by_wheel_inputs():
+    p = road_profile("C", 10.0, 2.0, 1e-3, seed=0)
+    right = p.right.copy()
+    right[5] = np.nan
+    with pytest.raises(ValueError, match="profile.right must be finite"):
+        wheel_inputs(dataclasses.replace(p, right=right), 1.4)
+
+
+def test_extreme_frequencies_give_finite_responses():
+    assert np.all(np.isfinite(weighting_response([1e300, 1e60, 1e40])))
+    assert abs(weighting_response([1e300])[0]) == 0.0  # the low-pass limit
+    H = receptance([1e300, 1e120])
+    assert np.all(np.isfinite(H)) and np.abs(H).max() < 1e-100
+
+
+# --- the wrong exception -------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda: newmark(M, C, K, F, 1e300),
+        lambda: newmark_textbook(M, C, K, F, 1e300),
+        lambda: newmark_recurrence(M, C, K, 1e300),
+        lambda: newmark(M, C, K, F, 1e-300),
+    ],
+)
+def test_newmark_extreme_dt_names_dt(call):
+    with pytest.raises(ValueError, match="dt"):
+        call()
+
+
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: weight(np.ones(100), 1e-300), "fs"),
+        (lambda: ride_statistics("C", 10.0, duration=2e-3), "duration must cover"),
+        (
+            lambda: ride_statistics(Course((Section("x", "C", 1e-3, 10.0),), transition=0.0)),
+            "lap_length",
+        ),
+        (lambda: static_wheel_loads(FullCarParameters(seat_stiffness=0.0)), "seat_stiffness"),
+        (lambda: simulate(params=FullCarParameters(seat_stiffness=0.0)), "seat_stiffness"),
+        (lambda: receptance([0.0, 1.0], FullCarParameters(seat_stiffness=0.0)), "params"),
+        (lambda: modal_analysis(M * 1e-300, K * 1e300), "K / M"),
+        (lambda: comfort_map("AB", [10.0], dof=8), "dof"),
+        (lambda: comfort_map("AB", [10.0], dof=-1), "dof"),
+        (lambda: comfort_map("AB", [10.0], dof="driver"), "name must be one of"),
+        (lambda: road_profile("H", 10.0, 1e7, 1e-3), "duration/dt = 1e\\+10 samples is too"),
+        (lambda: road_profile("H", 10.0, 1e300, 1e-3), "duration/dt"),
+        (lambda: simulate("H", 10.0, 2e4, 1e-3), "duration/dt"),
+    ],
+)
+def test_the_right_exception_type(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_wheel_inputs_on_a_profile_at_speed_zero():
+    p = road_profile("C", 10.0, 2.0, 1e-3, seed=0)
+    with pytest.raises(ValueError, match="profile.speed"):
+        wheel_inputs(dataclasses.replace(p, speed=0.0), 1.4)
+    with pytest.raises(TypeError, match="profile"):
+        wheel_inputs(RoadProfile, 1.4)
+
+
+def test_comfort_map_takes_dof_names_like_simulation_result_dof():
+    by_name = comfort_map("AB", [10.0], dof="seat")
+    assert np.array_equal(by_name, comfort_map("AB", [10.0], dof=0))
+    assert np.array_equal(comfort_map("A", [10.0], dof="FR"), comfort_map("A", [10.0], dof=4))
+
+
+def test_modal_analysis_survives_extreme_but_balanced_scales():
+    frequencies = modal_analysis(M * 1e-300, K * 1e-300).frequencies
+    assert np.allclose(frequencies, modal_analysis(M, K).frequencies, rtol=1e-12)
+    expected = np.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True)) / (2 * np.pi)
+    assert np.allclose(modal_analysis(M, K).frequencies, expected, rtol=1e-12)
+
+
+# --- hangs ---------------------------------------------------------------------------------
+
+
+def test_ride_statistics_refuses_an_endless_run():
+    with pytest.raises(ValueError, match="duration/dt = 1e\\+303 steps is too many"):
+        ride_statistics("C", 10.0, duration=1e300)
+
+
+# --- accepted, but should be refused -------------------------------------------------------
+
+COMPLEX = 1.0 + 0.5j
+
+
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: FullCarParameters(seat_mass=80 + 0j), "seat_mass"),
+        (lambda: FullCarParameters(seat_mass=np.complex128(80)), "seat_mass"),
+        (lambda: static_wheel_loads(BAJA, 9.8 + 0j), "gravity"),
+        (lambda: tire_forces(BAJA, ZEROS8 + 0j, ZEROS8, ZEROS4, ZEROS4), "u must hold real"),
+        (lambda: road_forces(BAJA, ZEROS4 * COMPLEX, ZEROS4), "z must hold real"),
+        (lambda: modal_analysis(M * COMPLEX, K), "M must hold real"),
+        (lambda: newmark(M, C, K, F * COMPLEX, 1e-3), "F must hold real"),
+        (lambda: newmark(M, C, K, F, 1e-3 + 0j), "dt must be a real number"),
+        (lambda: newmark(M, C, K, F, 1e-3, u0=np.zeros(8) * COMPLEX), "u0 must hold real"),
+        (lambda: weight(np.ones(100) * COMPLEX, 1000.0), "acceleration must hold real"),
+        (lambda: weight(np.ones(100), 1000.0 + 0j), "fs must be a real number"),
+        (lambda: rms(["1", "2"]), "x must hold real"),
+        (lambda: spatial_psd("0.1", "A"), "n must hold real"),
+        (lambda: health_guidance(a_w="0.5", duration=3600.0), "a_w must be a real number"),
+        (lambda: newmark(M, C, K, F.astype(str), 1e-3), "F must hold real"),
+        (lambda: newmark(M.astype(str), C, K, F, 1e-3), "M must hold real"),
+        (lambda: simulate("C", speed=True, duration=2.0), "speed must be a real number"),
+        (lambda: simulate("C", duration=True), "duration must be a real number"),
+        (lambda: ride_statistics("C", True, duration=30.0), "speed must be a real number"),
+        (lambda: ride_statistics("C", 10.0, duration=True), "duration must be a real number"),
+        (lambda: ride_statistics("C", 10.0, 30.0, chunk=True), "chunk must be a real number"),
+        (lambda: health_guidance(a_w=True, duration=3600.0), "a_w must be a real number"),
+        (lambda: road_profile("C", np.bool_(True), 2.0, 1e-3), "speed must be a real number"),
+    ],
+)
+def test_refused(call, match):
+    with pytest.raises((TypeError, ValueError), match=match):
+        call()
+
+
+def test_negative_gravity_is_refused():
+    with pytest.raises(ValueError, match="gravity must be finite and >= 0"):
+        tire_forces(BAJA, ZEROS8, ZEROS8, ZEROS4, ZEROS4, gravity=-GRAVITY)
+
+
+# --- refused, but legal: numpy scalars -----------------------------------------------------
+
+
+def test_numpy_scalars_are_numbers():
+    section = Section("a", "C", np.float32(1.0), np.int64(10))
+    assert type(section.length) is float and section.length == 1.0
+    assert FullCarParameters(seat_mass=np.float32(80.0)).seat_mass == 80.0
+    assert type(FullCarParameters(seat_mass=np.float32(80.0)).seat_mass) is float
+    r = simulate("C", speed=np.int64(10), duration=np.int64(2), dt=np.float32(1 / 1024))
+    assert r.speed == 10.0 and r.u.shape == (2048, 8)
+    whole = ride_statistics("C", 10.0, duration=30.0, chunk=7.0)
+    numpy = ride_statistics("C", np.int64(10), 30.0, chunk=np.int64(7))
+    assert numpy.seat_weighted_rms == whole.seat_weighted_rms
+    assert static_wheel_loads(BAJA, np.float64(GRAVITY)) == pytest.approx(static_wheel_loads())
+    assert health_guidance(a_w=np.float32(0.6), duration=np.int64(8 * 3600)) == (
+        "within the caution zone"
+    )
+
+
+# --- vague messages ------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: road_profile("C", 10.0, 2.0, 1e-3, seed=-1), "seed must be"),
+        (lambda: road_profile("C", 10.0, 2.0, 1e-3, seed=1.5), "seed must be"),
+        (lambda: road_profile("C", 10.0, 2.0, 1e-3, band=None), "band must be"),
+        (lambda: road_profile("C", 10.0, 2.0, 1e-3, band=(0.01, 1, 2)), "band must be"),
+        (lambda: road_profile("C", 10.0, 1e300, 1e-3), "duration/dt"),
+        (lambda: newmark(M, C, K, F, 1e-3, beta=None), "beta must be"),
+        (lambda: newmark(M, C, K, F, 1e-300), "dt = 1e-300 s is too small"),
+        (lambda: newmark(M, C, K, [["a"] * 8], 1e-3), "F must hold real"),
+        (lambda: newmark(M, C, K, [[1.0] * 8, [1.0]], 1e-3), "F must be an array"),
+        (lambda: tire_forces(BAJA, [["x"] * 8], ZEROS8, ZEROS4, ZEROS4), "u must hold real"),
+        (lambda: rms("123"), "x must hold real"),
+        (lambda: running_rms([1.0, 2.0], "2"), "fs must be a real number"),
+        (lambda: vdv([1.0], "4"), "fs must be a real number"),
+        (lambda: weighting_response(["1"]), "f must hold real"),
+        (lambda: receptance(["1"]), "f must hold real"),
+        (lambda: spectral_response("C", "10"), "speed must be a real number"),
+        (lambda: free_vibration(M, K, ["0"] * 8, np.zeros(8), [0.0]), "u0 must hold real"),
+        (lambda: road_forces(BAJA, [["0"] * 4], ZEROS4[:1]), "z must hold real"),
+    ],
+)
+def test_messages_name_the_argument(call, match):
+    with pytest.raises((TypeError, ValueError), match=match):
+        call()
