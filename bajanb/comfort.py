@@ -147,6 +147,8 @@ def weighting_response(f, curve="Wk"):
     [0.482, 1.036]
     """
     f = _array("f", f, low=0.0)
+    if np.any(f > 1e300):
+        raise ValueError(f"f must be from 0 to 1e300 Hz, got {f.max()!r}")
     s = 2j * np.pi * f
     response = np.ones_like(s)
     high = np.abs(s) > 1e50  # there, b(s)/a(s) = s^(nb-na) b~(1/s)/a~(1/s) does not overflow
@@ -443,7 +445,7 @@ def running_rms(x, fs, window=1.0):
     x = _signal("x", x)
     fs = _positive("fs", fs)
     window = _positive("window", window)
-    samples = int(round(window * fs))
+    samples = int(round(window * fs)) if window * fs <= x.size + 1 else x.size + 1
     if samples < 1 or samples > x.size:
         raise ValueError(
             f"window must span 1 to {x.size} samples ({x.size / fs:g} s), got {window} s"

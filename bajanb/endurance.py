@@ -28,7 +28,7 @@ from .comfort import (
 from .course import Course, Section, course_road, course_wheel_inputs, section_at
 from .fullcar import BAJA, FullCarParameters, _links, matrices, road_forces, tire_forces
 from .integration import modal_recurrence
-from .road import _real
+from .road import _real, roughness_coefficient
 
 STATIONARY_LAP_MAX = 20_000.0
 """Longest lap (m) synthesised for a single road class; longer runs repeat it."""
@@ -223,6 +223,10 @@ def _as_course(course_or_road_class, speed, duration):
     if speed is None:
         raise ValueError("speed (m/s) is needed for a single road class")
     speed = _real("speed", speed, 0.0, 1e3, above=True, unit="m/s")
+    try:
+        roughness_coefficient(course_or_road_class)
+    except (TypeError, ValueError) as error:
+        raise type(error)(f"course_or_road_class: {error}") from None
     length = min(speed * duration, STATIONARY_LAP_MAX)
     return Course((Section("road", course_or_road_class, length, float(speed)),), transition=0.0)
 

@@ -367,8 +367,7 @@ def static_wheel_loads(params=BAJA, gravity=GRAVITY):
     if support.sum() < 3:
         raise ValueError(
             "params: the car cannot stand: fewer than three corners have both a suspension and a "
-            "tire "
-            f"stiffness > 0 (front_tire_stiffness={p.front_tire_stiffness}, "
+            f"tire stiffness > 0 (front_tire_stiffness={p.front_tire_stiffness}, "
             f"rear_tire_stiffness={p.rear_tire_stiffness}, front_suspension_stiffness="
             f"{p.front_suspension_stiffness}, rear_suspension_stiffness="
             f"{p.rear_suspension_stiffness})"

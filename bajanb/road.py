@@ -275,8 +275,8 @@ def coherence(f, speed, cutoff=0.2):
     f = _array("f", f, low=0.0)
     speed = _positive("speed", speed)
     cutoff = _positive("cutoff", cutoff)
-    with np.errstate(over="ignore"):  # (f / speed)^2 = inf gives 0, the right limit
-        return cutoff**2 / (cutoff**2 + (f / speed) ** 2)
+    with np.errstate(over="ignore"):  # (f / speed / cutoff)^2 = inf gives 0, the right limit
+        return 1.0 / (1.0 + (f / speed / cutoff) ** 2)
 
 
 @dataclass(frozen=True)

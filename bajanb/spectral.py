@@ -38,8 +38,9 @@ from .simulation import dof_index
 
 WHEEL_DOF = slice(4, 8)
 
-MAX_SPEED = 1000.0
-"""Highest vehicle speed (m/s) of the frequency-domain functions: wide, but physical."""
+MIN_SPEED, MAX_SPEED = 1e-3, 1000.0
+"""Lowest and highest vehicle speed (m/s) of the frequency-domain functions: wide, but
+physical."""
 
 MAX_POINTS = 100_000
 """Most frequencies :func:`spectral_response` evaluates (about 100 MB per 1e5 points)."""
@@ -51,7 +52,7 @@ def _check_params(params):
 
 
 def _speed(speed):
-    return _real("speed", speed, 0.0, MAX_SPEED, above=True, unit="m/s")
+    return _real("speed", speed, MIN_SPEED, MAX_SPEED, unit="m/s")
 
 
 def receptance(f, params=BAJA):
@@ -81,8 +82,8 @@ def receptance(f, params=BAJA):
     """
     _check_params(params)
     f = np.atleast_1d(_array("f", f, low=0.0))
-    if f.ndim != 1:
-        raise ValueError(f"f must be a 1-D array of frequencies >= 0 Hz, got shape {f.shape}")
+    if f.ndim != 1 or np.any(f > 1e300):
+        raise ValueError(f"f must be a 1-D array of frequencies from 0 to 1e300 Hz, got {f!r:.60}")
     M, C, K = matrices(params)
     omega = 2 * np.pi * f[:, None, None]
     # above 1e100 rad/s both sides are divided by omega^2, so that nothing overflows
@@ -96,13 +97,16 @@ def receptance(f, params=BAJA):
     tires = kt / divide2[:, 0, :] + 1j * (ratio / divide)[:, 0, :] * ct  # (F, 4)
     coupling[:, 4 + np.arange(4), np.arange(4)] = tires
     try:
-        return np.linalg.solve(dynamic, coupling)
+        H = np.linalg.solve(dynamic, coupling)
     except np.linalg.LinAlgError:
+        H = np.full(coupling.shape, np.nan)
+    if not np.all(np.isfinite(H)):
         raise ValueError(
             "params describe a car with no static equilibrium (singular K: a zero seat, "
             "suspension or tire stiffness leaves a part unsupported), so its receptance at "
-            "f = 0 is undefined"
-        ) from None
+            "f = 0 (or as close to 0 as some f given) is undefined"
+        )
+    return H
 
 
 def wheel_input_spectrum(f, speed, road_class, wheelbase, cutoff=0.2, band=ISO_BAND):
@@ -291,7 +295,10 @@ def comfort_map(road_classes, speeds, params=BAJA, curve="Wk", dof=0):
     ((3, 2), True)
     """
     if isinstance(dof, str):
-        dof = dof_index(dof)
+        try:
+            dof = dof_index(dof)
+        except ValueError as error:
+            raise ValueError(f"dof: {error}") from None
     elif isinstance(dof, (bool, np.bool_)) or not isinstance(dof, (int, np.integer)):
         raise TypeError(f"dof must be a DoF name or a column 0..7, got {type(dof).__name__}")
     elif not 0 <= dof < 8:
@@ -300,8 +307,15 @@ def comfort_map(road_classes, speeds, params=BAJA, curve="Wk", dof=0):
         raise TypeError("road_classes must be a sequence of classes (e.g. 'ABC') or Gd(n0)")
     if isinstance(speeds, str) or not hasattr(speeds, "__iter__"):
         raise TypeError("speeds must be a sequence of speeds in m/s")
-    speeds = [_speed(v) for v in speeds]
+    speeds = [
+        _real(f"speeds[{i}]", v, MIN_SPEED, MAX_SPEED, unit="m/s") for i, v in enumerate(speeds)
+    ]
     road_classes = list(road_classes)
+    for i, road_class in enumerate(road_classes):
+        try:
+            roughness_coefficient(road_class)
+        except (TypeError, ValueError) as error:
+            raise type(error)(f"road_classes[{i}]: {error}") from None
     if not road_classes or not speeds:
         raise ValueError("road_classes and speeds must not be empty")
     reference = "A"

@@ -1,0 +1,289 @@
+"""Property-based test of the public API with hostile arguments (hypothesis; issue 16).
+
+Each public function is called with its arguments drawn either from a legal value or from a
+pool of hostile ones (NaN, inf, huge, tiny, negative, zero, bools, complex, numeric strings,
+None, wrong shapes and dtypes). Every call must either return finite numbers, or raise a
+ValueError or TypeError whose message names one of the function's arguments.
+"""
+
+import dataclasses
+import inspect
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import bajanb
+from bajanb import (
+    comfort,
+    course,
+    endurance,
+    fullcar,
+    integration,
+    modal,
+    road,
+    simulation,
+    spectral,
+)
+
+BAJA = fullcar.BAJA
+PROFILE = road.road_profile("C", 10.0, 2.0, 0.01, seed=0)
+M2 = np.diag([2.0, 1.0])
+K2 = np.array([[300.0, -100.0], [-100.0, 100.0]])
+C2 = 0.01 * K2
+LAP = course.Course((course.Section("a", "C", 50.0, 10.0), course.Section("b", "E", 30.0, 5.0)))
+LAP_ROAD = course.course_road(LAP)
+
+HOSTILE_SCALARS = [
+    0,
+    0.0,
+    -1.0,
+    -0.0,
+    math.nan,
+    math.inf,
+    -math.inf,
+    1e300,
+    -1e300,
+    1e-300,
+    5e-324,
+    10**400,
+    True,
+    False,
+    np.bool_(True),
+    1 + 1j,
+    np.complex128(2.0),
+    "1",
+    "a",
+    None,
+    np.float32(np.nan),
+    np.int64(-3),
+    np.float64(1e308),
+]
+HOSTILE_ARRAYS = [
+    [],
+    [math.nan],
+    [math.inf, 1.0],
+    [1e300, -1e300],
+    [1e-300],
+    np.zeros((2, 2, 2)),
+    np.array(["1", "2"]),
+    np.array([1j, 2.0]),
+    np.array([True, False]),
+    [[1.0, 2.0], [3.0]],
+    [None, 1.0],
+    "abc",
+    3.0,
+]
+HOSTILE_PARAMS = [
+    dataclasses.replace(BAJA, seat_stiffness=0.0),
+    dataclasses.replace(BAJA, front_tire_stiffness=0.0),
+    dataclasses.replace(BAJA, seat_mass=1e-3, front_wheel_mass=1e-3, rear_tire_stiffness=1e9),
+    dataclasses.replace(BAJA, seat_damping=0.0, front_suspension_damping=1e7),
+    "BAJA",
+    None,
+]
+HOSTILE = st.sampled_from(HOSTILE_SCALARS + HOSTILE_ARRAYS)
+
+
+def arguments(**legal):
+    """A dict of arguments: each is its legal value or, now and then, a hostile one."""
+    pools = {}
+    for name, value in legal.items():
+        extra = HOSTILE_PARAMS if name == "params" else []
+        hostile = st.sampled_from(extra) if extra else HOSTILE
+        pools[name] = st.one_of(st.just(value), hostile, HOSTILE)
+    return st.fixed_dictionaries(pools)
+
+
+CASES = [
+    (road.roughness_coefficient, dict(road_class="C")),
+    (road.spatial_psd, dict(n=[0.1, 1.0], road_class="C")),
+    (road.temporal_psd, dict(f=[1.0, 5.0], speed=10.0, road_class="H")),
+    (road.coherence, dict(f=[0.0, 2.0], speed=10.0, cutoff=0.2)),
+    (
+        road.road_profile,
+        dict(road_class="C", speed=10.0, duration=2.0, dt=0.01, seed=0, band=(0.011, 2.83)),
+    ),
+    (road.delay, dict(signal=np.sin(np.arange(100.0)), dt=0.01, lag=0.05)),
+    (road.wheel_inputs, dict(profile=PROFILE, wheelbase=1.4)),
+    (fullcar.FullCarParameters, dict(seat_mass=82.4, seat_x=-0.0159, front_tire_stiffness=4e4)),
+    (fullcar.matrices, dict(params=BAJA)),
+    (fullcar.road_forces, dict(params=BAJA, z=np.zeros((3, 4)), z_rate=np.ones((3, 4)))),
+    (fullcar.static_wheel_loads, dict(params=BAJA, gravity=9.81)),
+    (fullcar.suspension_travel, dict(params=BAJA, u=np.ones((3, 8)))),
+    (
+        fullcar.tire_forces,
+        dict(
+            params=BAJA,
+            u=np.zeros((2, 8)),
+            v=np.zeros((2, 8)),
+            z=np.zeros((2, 4)),
+            z_rate=np.zeros((2, 4)),
+            gravity=9.81,
+        ),
+    ),
+    (modal.modal_analysis, dict(M=M2, K=K2)),
+    (modal.free_vibration, dict(M=M2, K=K2, u0=[0.1, 0.0], v0=[0.0, 1.0], t=[0.0, 0.5])),
+    (
+        integration.newmark,
+        dict(M=M2, C=C2, K=K2, F=np.ones((50, 2)), dt=0.01, u0=[0.0, 0.1], beta=0.25, gamma=0.5),
+    ),
+    (integration.newmark_textbook, dict(M=M2, C=C2, K=K2, F=np.ones((20, 2)), dt=0.01)),
+    (integration.newmark_recurrence, dict(M=M2, C=C2, K=K2, dt=0.01, beta=0.25)),
+    (comfort.weighting_response, dict(f=[0.0, 1.0, 8.0], curve="Wk")),
+    (comfort.weighting_filter, dict(fs=100.0, curve="Wk", tolerance=0.005)),
+    (comfort.weight, dict(acceleration=np.sin(np.arange(200.0)), fs=100.0, curve="Wd")),
+    (comfort.rms, dict(x=[1.0, -2.0])),
+    (comfort.running_rms, dict(x=np.arange(10.0), fs=4.0, window=1.0)),
+    (comfort.mtvv, dict(x=np.arange(10.0), fs=4.0, window=0.5)),
+    (comfort.vdv, dict(x=[1.0, 2.0], fs=100.0)),
+    (comfort.crest_factor, dict(x=[1.0, -3.0, 0.5])),
+    (comfort.comfort_reaction, dict(a_w=0.9)),
+    (comfort.equivalent_rms, dict(a_w=1.0, duration=3600.0, reference_duration=28800.0)),
+    (comfort.exposure_vdv, dict(vdv_measured=2.0, measured_duration=60.0, exposure_duration=1e4)),
+    (comfort.health_guidance, dict(a_w=0.6, duration=28800.0)),
+    (comfort.health_guidance, dict(vdv_value=9.0)),
+    (spectral.receptance, dict(f=[0.0, 3.0], params=BAJA)),
+    (
+        spectral.wheel_input_spectrum,
+        dict(f=[1.0, 2.0], speed=10.0, road_class="C", wheelbase=1.4, cutoff=0.2),
+    ),
+    (
+        spectral.spectral_response,
+        dict(road_class="C", speed=10.0, params=BAJA, curve="Wk", points=50, band=(0.05, 2.0)),
+    ),
+    (spectral.lift_off_probability, dict(road_class="E", speed=10.0, params=BAJA, gravity=9.81)),
+    (spectral.comfort_map, dict(road_classes="AB", speeds=[10.0], dof="seat")),
+    (simulation.dof_index, dict(name="seat")),
+    (course.Section, dict(name="s", road_class="D", length=100.0, speed=10.0)),
+    (course.course_road, dict(course=LAP, seed=1, dx=0.05)),
+    (course.course_wheel_inputs, dict(road=LAP_ROAD, t=[0.0, 1.0], wheelbase=1.4)),
+]
+SLOW_CASES = [
+    (
+        simulation.simulate,
+        dict(road_class="C", speed=10.0, duration=0.5, dt=0.002, params=BAJA, seed=0),
+    ),
+    (
+        endurance.ride_statistics,
+        dict(course_or_road_class="C", speed=10.0, duration=1.5, dt=0.002, chunk=0.5),
+    ),
+]
+
+
+def check_finite(result, where="result"):
+    """Every number inside `result` (arrays, scalars, tuples, dataclasses, dicts) is finite."""
+    if isinstance(result, np.ndarray):
+        if result.dtype.kind in "fc":
+            assert np.all(np.isfinite(result)), f"{where} holds NaN or inf"
+    elif isinstance(result, (float, complex, np.floating, np.complexfloating)):
+        assert np.isfinite(result), f"{where} = {result!r}"
+    elif isinstance(result, dict):
+        for key, value in result.items():
+            check_finite(value, f"{where}[{key!r}]")
+    elif isinstance(result, tuple):
+        for i, value in enumerate(result):
+            check_finite(value, f"{where}[{i}]")
+    elif dataclasses.is_dataclass(result):
+        for field in dataclasses.fields(result):
+            check_finite(getattr(result, field.name), f"{where}.{field.name}")
+
+
+def call_and_judge(function, kwargs):
+    names = list(inspect.signature(function).parameters)
+    if function is fullcar.FullCarParameters:
+        names = [f.name for f in dataclasses.fields(fullcar.FullCarParameters)]
+    try:
+        result = function(**kwargs)
+    except (ValueError, TypeError) as error:
+        message = str(error)
+        assert any(name in message for name in names), (
+            f"{function.__name__}({kwargs!r:.300}) raised {type(error).__name__}: {message!r}, "
+            f"which names none of {names}"
+        )
+        return
+    check_finite(result, f"{function.__name__}(...)")
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # the small-angle warning of simulate
+@pytest.mark.parametrize(
+    "function, legal", CASES, ids=[f"{f.__module__}.{f.__name__}" for f, _ in CASES]
+)
+def test_every_call_is_finite_or_a_named_error(function, legal):
+    @settings(
+        max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow], database=None
+    )
+    @given(arguments(**legal))
+    def run(kwargs):
+        call_and_judge(function, kwargs)
+
+    run()
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
+@pytest.mark.parametrize(
+    "function, legal", SLOW_CASES, ids=[f"{f.__module__}.{f.__name__}" for f, _ in SLOW_CASES]
+)
+def test_slow_entry_points_are_finite_or_a_named_error(function, legal):
+    @settings(
+        max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow], database=None
+    )
+    @given(arguments(**legal))
+    def run(kwargs):
+        call_and_judge(function, kwargs)
+
+    run()
+
+
+def test_legal_scales_of_the_car_give_finite_results():
+    """Random legal cars (each field scaled by up to 1e3 either way, within its range)."""
+    names = [f.name for f in dataclasses.fields(BAJA) if not f.name.startswith("seat_")]
+
+    @settings(max_examples=40, deadline=None, database=None)
+    @given(st.lists(st.floats(-3, 3), min_size=len(names), max_size=len(names)))
+    def run(exponents):
+        values = {}
+        for name, exponent in zip(names, exponents, strict=True):
+            low, high = next(r for k, r in fullcar.PARAMETER_RANGES.items() if name.endswith(k))
+            values[name] = min(max(getattr(BAJA, name) * 10.0**exponent, max(low, 1e-3)), high)
+        car = fullcar.FullCarParameters(**values)
+        for function, kwargs in (
+            (fullcar.static_wheel_loads, dict(params=car)),
+            (spectral.spectral_response, dict(road_class="E", speed=10.0, params=car, points=50)),
+            (modal.modal_analysis, dict(M=fullcar.matrices(car)[0], K=fullcar.matrices(car)[2])),
+        ):
+            call_and_judge(function, kwargs)
+
+    run()
+
+
+def test_every_public_function_of_the_core_modules_is_exercised():
+    """A new public function of road, fullcar, modal, integration, comfort or spectral must be
+    added to CASES (or listed here as not taking user numbers)."""
+    covered = {f for f, _ in CASES + SLOW_CASES}
+    not_numeric = {
+        road.road_lines,  # same checks as road_profile (road_profile calls it)
+        road.road_profile_sum_of_cosines,  # same checks as road_profile
+        fullcar.tire_stiffness,  # params only, as matrices
+        fullcar.tire_damping,
+        modal.check_symmetric,  # the checks themselves
+        modal.check_definite,
+        integration.check_symmetric,
+        integration.check_definite,
+        integration.newmark_step,  # internal step, called after the checks
+        integration.modal_recurrence,  # after newmark_recurrence's checks
+        comfort.digital_response,  # takes a designed filter
+        comfort.weighting_state,
+        comfort.weight_chunk,
+        spectral.acceleration_rms,  # a thin wrapper of spectral_response
+    }
+    for module in (road, fullcar, modal, integration, comfort, spectral):
+        for name, value in vars(module).items():
+            if name.startswith("_") or not inspect.isfunction(value):
+                continue
+            if value.__module__ != module.__name__:
+                continue
+            assert value in covered | not_numeric, f"{module.__name__}.{name} is not tested"
+    assert bajanb.simulate in covered
