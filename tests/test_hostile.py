@@ -373,3 +373,45 @@ def test_numpy_scalars_are_numbers():
 def test_messages_name_the_argument(call, match):
     with pytest.raises((TypeError, ValueError), match=match):
         call()
+
+
+# --- each core module still copies alone -----------------------------------------------------
+
+
+@pytest.mark.parametrize("module", ["road", "fullcar", "modal", "integration", "comfort"])
+def test_each_core_module_works_copied_alone(module, tmp_path):
+    """numpy and scipy only, no relative imports: the module runs from an empty folder, and its
+    own checks refuse a bool."""
+    import pathlib
+    import shutil
+    import subprocess
+    import sys
+
+    source = pathlib.Path(__file__).parents[1] / "bajanb" / f"{module}.py"
+    shutil.copy(source, tmp_path)
+    script = (
+        f"import doctest, {module}\n"
+        f"failed, tried = doctest.testmod({module}, optionflags=doctest.NORMALIZE_WHITESPACE)\n"
+        "assert tried > 0 and failed == 0, (failed, tried)\n"
+        f"try:\n    {module}._real('speed', True)\nexcept TypeError as e:\n    print(e)\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", script], cwd=tmp_path, capture_output=True, text=True, timeout=120
+    )
+    assert done.returncode == 0, done.stderr
+    assert "speed must be a real number" in done.stdout
+
+
+def test_the_copies_of_the_checks_are_alike():
+    import inspect
+
+    from bajanb import comfort, fullcar, integration, modal, road
+
+    for helper in ("_real", "_array"):
+        sources = {inspect.getsource(getattr(m, helper)) for m in (road, fullcar, modal, comfort)}
+        sources.add(inspect.getsource(getattr(integration, helper)))
+        assert len(sources) == 1, f"the copies of {helper} differ"
+    for helper in ("check_symmetric", "check_definite"):
+        assert inspect.getsource(getattr(modal, helper)) == inspect.getsource(
+            getattr(integration, helper)
+        )
