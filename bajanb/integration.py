@@ -60,7 +60,7 @@ def _array(name, value, shape=None, low=-math.inf, above=False):
     ):
         wanted = "(" + ", ".join(str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
         raise ValueError(f"{name} must have shape {wanted}, got {array.shape}")
-    array = array.astype(float)
+    array = array.astype(float, copy=False)
     if not np.all(np.isfinite(array)):
         raise ValueError(f"{name} must be finite (it holds NaN or inf)")
     if np.any(array <= low if above else array < low):
