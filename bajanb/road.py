@@ -561,11 +561,17 @@ def delay(signal, dt, lag):
     dt = _positive("dt", dt)
     lag = _real("lag", lag, 0.0, unit="s")
     steps = signal.size
+    if lag >= steps * dt:  # delayed past the record's end: zero all through
+        return np.zeros(steps)
     spectrum = np.fft.rfft(signal)
-    f = np.fft.rfftfreq(steps, dt)
-    shift = np.exp(-2j * np.pi * f * lag)
+    shift_lag = lag
+    with np.errstate(all="ignore"):
+        f = np.fft.rfftfreq(steps, dt)
+    if not np.all(np.isfinite(f)):  # dt so small that 1 / (T dt) overflows: work in samples
+        f, shift_lag = np.fft.rfftfreq(steps), lag / dt
+    shift = np.exp(-2j * np.pi * f * shift_lag)
     if steps % 2 == 0:
-        shift[-1] = np.cos(2 * np.pi * f[-1] * lag)  # the Nyquist bin stays real
+        shift[-1] = np.cos(2 * np.pi * f[-1] * shift_lag)  # the Nyquist bin stays real
     shifted = np.fft.irfft(spectrum * shift, n=steps)
     shifted[np.arange(steps) * dt < lag] = 0.0
     return shifted
