@@ -115,7 +115,9 @@ def _check_system(M, C, K, F, dt, u0, v0, beta, gamma):
     with np.errstate(all="ignore"):
         effective = M / (beta * np.float64(dt) ** 2)
     if not np.all(np.isfinite(effective)):
-        raise ValueError(f"dt = {dt!r} s is too small: M / (beta dt^2) overflows")
+        raise ValueError(
+            f"dt = {dt!r} s is too small for beta = {beta!r}: M / (beta dt^2) overflows"
+        )
     return M, C, K, F, dt, initial[0], initial[1]
 
 
@@ -123,7 +125,10 @@ def _check_response(*arrays):
     """Raise ValueError if a response overflowed (loads or initial state too large)."""
     for array in arrays:
         if not np.all(np.isfinite(array)):
-            raise ValueError("F, u0 or v0 is too large: the response overflows to inf or NaN")
+            raise ValueError(
+                "the response overflows to inf or NaN: F, u0 or v0 too large, or beta and dt "
+                "too small"
+            )
 
 
 def newmark_step(u, v, a, force_next, M, C, solve_effective, dt, beta, gamma):
@@ -171,7 +176,17 @@ def _effective_solver(M, C, K, dt, beta, gamma):
             f"dt = {dt!r} s is too large for this system: K + M / (beta dt^2) + gamma C / "
             "(beta dt) is not numerically positive definite"
         ) from None
-    return lambda rhs: scipy.linalg.cho_solve(factor, rhs)
+
+    def solve(rhs):
+        try:
+            return scipy.linalg.cho_solve(factor, rhs)
+        except ValueError:  # an infinite right-hand side
+            raise ValueError(
+                f"beta = {beta!r} and dt = {dt!r} s are too small (or F, u0 or v0 too large): "
+                "the Newmark step overflows"
+            ) from None
+
+    return solve
 
 
 def newmark_textbook(M, C, K, F, dt, u0=None, v0=None, beta=0.25, gamma=0.5):
@@ -249,6 +264,8 @@ def newmark_recurrence(M, C, K, dt, beta=0.25, gamma=0.5):
     )
     B0 = step(zeros, zeros, M_inv, zeros)
     B1 = step(zeros, zeros, zeros, identity)
+    if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B0)) and np.all(np.isfinite(B1))):
+        raise ValueError(f"beta = {beta!r} and dt = {dt!r} s are too small: the step overflows")
     return A, B0, B1
 
 

@@ -203,5 +203,9 @@ def free_vibration(M, K, u0, v0, t):
     if not np.all(np.isfinite(omega)) or not np.all(omega > 0):
         raise ValueError("K / M gives natural frequencies that are not finite and > 0")
     q, p = phi.T @ M @ u0, phi.T @ M @ v0
-    modal = q * np.cos(np.outer(t, omega)) + p / omega * np.sin(np.outer(t, omega))
-    return modal @ phi.T
+    with np.errstate(all="ignore"):
+        phase = np.outer(t, omega)
+        response = (q * np.cos(phase) + p / omega * np.sin(phase)) @ phi.T
+    if not np.all(np.isfinite(response)):
+        raise ValueError("t, u0 or v0 is too large: omega t or the response overflows")
+    return response

@@ -128,9 +128,11 @@ def wheel_input_spectrum(f, speed, road_class, wheelbase, cutoff=0.2, band=ISO_B
     True
     """
     f = np.atleast_1d(_array("f", f, low=0.0))
+    if np.any(f > 1e300):
+        raise ValueError(f"f must be from 0 to 1e300 Hz, got {f.max()!r}")
     speed = _speed(speed)
     roughness_coefficient(road_class)
-    wheelbase = _real("wheelbase", wheelbase, 0.0, above=True, unit="m")
+    wheelbase = _real("wheelbase", wheelbase, 0.0, 20.0, above=True, unit="m")
     band = _band(band)
     gd = np.zeros_like(f)
     inside = (f >= band[0] * speed) & (f <= band[1] * speed) & (f > 0)
