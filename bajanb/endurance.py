@@ -28,7 +28,7 @@ from .comfort import (
 from .course import Course, Section, course_road, course_wheel_inputs, section_at
 from .fullcar import BAJA, FullCarParameters, _links, matrices, road_forces, tire_forces
 from .integration import modal_recurrence
-from .road import _real, roughness_coefficient
+from .road import ISO_BAND, _real, roughness_coefficient
 
 STATIONARY_LAP_MAX = 20_000.0
 """Longest lap (m) synthesised for a single road class; longer runs repeat it."""
@@ -228,6 +228,11 @@ def _as_course(course_or_road_class, speed, duration):
     except (TypeError, ValueError) as error:
         raise type(error)(f"course_or_road_class: {error}") from None
     length = min(speed * duration, STATIONARY_LAP_MAX)
+    if length * ISO_BAND[1] < 1:
+        raise ValueError(
+            f"speed x duration = {length:.3g} m is too short a drive: the road band needs "
+            f"at least 1/n_high = {1 / ISO_BAND[1]:.3g} m"
+        )
     return Course((Section("road", course_or_road_class, length, float(speed)),), transition=0.0)
 
 
