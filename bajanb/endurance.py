@@ -47,11 +47,19 @@ from .fullcar import (
 )
 from .integration import newmark_chunk, newmark_stream, newmark_stream_state
 from .progress import ProgressBar
+from .road import ISO_BAND, _real, roughness_coefficient
 from .shocks import contact_structure
 from .wheelhop import BumpStops, ConvergenceError, newmark_contact
 
 STATIONARY_LAP_MAX = 20_000.0
 """Longest lap (m) synthesised for a single road class; longer runs repeat it."""
+
+MIN_CHUNK_STEPS = 4096
+"""Shorter chunks are merged up to this many steps: the answer does not depend on the
+chunking, and a chunk's fixed cost then stays small against its arithmetic."""
+
+MAX_STEPS = 1_000_000_000
+"""Most time steps of one :func:`ride_statistics` run (11.6 days at dt = 1 ms)."""
 
 
 @dataclass(frozen=True)
@@ -114,9 +122,17 @@ def _as_course(course_or_road_class, speed, duration):
         return course_or_road_class
     if speed is None:
         raise ValueError("speed (m/s) is needed for a single road class")
-    if not (isinstance(speed, (int, float)) and math.isfinite(speed) and speed > 0):
-        raise ValueError(f"speed must be finite and > 0 m/s, got {speed!r}")
+    speed = _real("speed", speed, 0.0, 1e3, above=True, unit="m/s")
+    try:
+        roughness_coefficient(course_or_road_class)
+    except (TypeError, ValueError) as error:
+        raise type(error)(f"course_or_road_class: {error}") from None
     length = min(speed * duration, STATIONARY_LAP_MAX)
+    if length * ISO_BAND[1] < 1:
+        raise ValueError(
+            f"speed x duration = {length:.3g} m is too short a drive: the road band needs "
+            f"at least 1/n_high = {1 / ISO_BAND[1]:.3g} m"
+        )
     return Course((Section("road", course_or_road_class, length, float(speed)),), transition=0.0)
 
 
@@ -262,8 +278,8 @@ def ride_statistics(
     seed : int, optional
         Road seed.
     chunk : float, optional
-        Chunk length in s, a whole number of steps. Memory grows with it, not with
-        `duration`.
+        Chunk length in s, a whole number of steps (chunks under 4096 steps are merged up to
+        that: the answer does not depend on the chunking).
     progress : bool, optional
         Show a progress bar (ipywidgets in a notebook, text on a terminal).
     tire_contact : {"linear", "unilateral"}, optional
@@ -329,15 +345,29 @@ def ride_statistics(
     _check_contact_options(tire_contact, bump_stops, contact_options)
     if tire_contact == "linear" and (dampers is not None or springs is not None):
         raise ValueError("dampers and springs need tire_contact='unilateral' (Newton-Raphson)")
-    for name, value in (("duration", duration), ("dt", dt), ("chunk", chunk)):
-        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-            raise ValueError(f"{name} must be finite and > 0 s, got {value!r}")
+    duration = _real("duration", duration, 0.0, above=True, unit="s")
+    dt = _real("dt", dt, 0.0, above=True, unit="s")
+    chunk = _real("chunk", chunk, 0.0, above=True, unit="s")
+    if duration / dt > MAX_STEPS:
+        raise ValueError(
+            f"duration/dt = {duration / dt:.3g} steps is too many: at most {MAX_STEPS:.0e}"
+        )
     steps = round(duration / dt)
-    if steps < 2:
-        raise ValueError(f"duration must be at least two steps dt, got {duration} s")
+    if abs(steps * dt - duration) > 1e-9 * duration:
+        raise ValueError(
+            f"duration must be a whole number of steps dt: duration/dt = {duration / dt!r}"
+        )
+    if steps * dt < 1.0 + 16 * dt:
+        raise ValueError(
+            f"duration must cover the 1 s MTVV window and the weighting's lag, "
+            f"at least {1.0 + 16 * dt:.6g} s; got {duration!r} s"
+        )
+    if chunk / dt > MAX_STEPS:
+        raise ValueError(f"chunk/dt = {chunk / dt:.3g} steps is too many: at most {MAX_STEPS:.0e}")
     chunk_steps = round(chunk / dt)
     if chunk_steps < 1 or abs(chunk_steps * dt - chunk) > 1e-9 * chunk:
         raise ValueError(f"chunk must be a whole multiple of dt: chunk/dt = {chunk / dt!r}")
+    chunk_steps = max(chunk_steps, MIN_CHUNK_STEPS)  # same answer, less overhead
     course = _as_course(course_or_road_class, speed, duration)
     fs = 1.0 / dt
     if 2.83 * course.top_speed >= fs / 2:

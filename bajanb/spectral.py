@@ -34,9 +34,34 @@ from .fullcar import (
     tire_damping,
     tire_stiffness,
 )
-from .road import ISO_BAND, coherence, roughness_coefficient, temporal_psd
+from .road import (
+    ISO_BAND,
+    _array,
+    _band,
+    _real,
+    coherence,
+    roughness_coefficient,
+    temporal_psd,
+)
+from .simulation import dof_index
 
 WHEEL_DOF = slice(4, 8)
+
+MIN_SPEED, MAX_SPEED = 1e-3, 1000.0
+"""Lowest and highest vehicle speed (m/s) of the frequency-domain functions: wide, but
+physical."""
+
+MAX_POINTS = 100_000
+"""Most frequencies :func:`spectral_response` evaluates (about 100 MB per 1e5 points)."""
+
+
+def _check_params(params):
+    if not isinstance(params, FullCarParameters):
+        raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
+
+
+def _speed(speed):
+    return _real("speed", speed, MIN_SPEED, MAX_SPEED, unit="m/s")
 
 
 def receptance(f: ArrayLike, params: FullCarParameters = BAJA) -> np.ndarray:
@@ -64,18 +89,33 @@ def receptance(f: ArrayLike, params: FullCarParameters = BAJA) -> np.ndarray:
     >>> np.round(H[0].sum(axis=1).real, 9).tolist()
     [1.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
     """
-    if not isinstance(params, FullCarParameters):
-        raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
-    f = np.atleast_1d(np.asarray(f, dtype=float))
-    if f.ndim != 1 or not np.all(np.isfinite(f)) or np.any(f < 0):
-        raise ValueError("f must be a 1-D array of finite frequencies >= 0 Hz")
+    _check_params(params)
+    f = np.atleast_1d(_array("f", f, low=0.0))
+    if f.ndim != 1 or np.any(f > 1e300):
+        raise ValueError(f"f must be a 1-D array of frequencies from 0 to 1e300 Hz, got {f!r:.60}")
     M, C, K = matrices(params)
     omega = 2 * np.pi * f[:, None, None]
-    dynamic = K - omega**2 * M + 1j * omega * C  # (F, 8, 8)
+    # above 1e100 rad/s both sides are divided by omega^2, so that nothing overflows
+    divide = np.where(omega > 1e100, omega, 1.0)
+    ratio = omega / divide
+    with np.errstate(over="ignore"):
+        divide2 = divide**2
+    dynamic = K / divide2 - ratio**2 * M + 1j * (ratio / divide) * C  # (F, 8, 8)
     coupling = np.zeros((f.size, 8, 4), dtype=complex)
-    tires = tire_stiffness(params) + 1j * omega[:, 0, :] * tire_damping(params)  # (F, 4)
+    kt, ct = tire_stiffness(params), tire_damping(params)
+    tires = kt / divide2[:, 0, :] + 1j * (ratio / divide)[:, 0, :] * ct  # (F, 4)
     coupling[:, 4 + np.arange(4), np.arange(4)] = tires
-    return np.linalg.solve(dynamic, coupling)
+    try:
+        H = np.linalg.solve(dynamic, coupling)
+    except np.linalg.LinAlgError:
+        H = np.full(coupling.shape, np.nan)
+    if not np.all(np.isfinite(H)):
+        raise ValueError(
+            "params describe a car with no static equilibrium (singular K: a zero seat, "
+            "suspension or tire stiffness leaves a part unsupported), so its receptance at "
+            "f = 0 (or as close to 0 as some f given) is undefined"
+        )
+    return H
 
 
 def wheel_input_spectrum(
@@ -118,7 +158,13 @@ def wheel_input_spectrum(
     >>> bool(np.allclose(S[0], S[0].conj().T))  # Hermitian
     True
     """
-    f = np.atleast_1d(np.asarray(f, dtype=float))
+    f = np.atleast_1d(_array("f", f, low=0.0))
+    if np.any(f > 1e300):
+        raise ValueError(f"f must be from 0 to 1e300 Hz, got {f.max()!r}")
+    speed = _speed(speed)
+    roughness_coefficient(road_class)
+    wheelbase = _real("wheelbase", wheelbase, 0.0, 20.0, above=True, unit="m")
+    band = _band(band)
     gd = np.zeros_like(f)
     inside = (f >= band[0] * speed) & (f <= band[1] * speed) & (f > 0)
     gd[inside] = temporal_psd(f[inside], speed, road_class)
@@ -220,11 +266,17 @@ def spectral_response(
     2.0
     """
     roughness_coefficient(road_class)
-    if not np.isfinite(speed) or speed <= 0:
-        raise ValueError(f"speed must be finite and > 0 m/s, got {speed!r}")
-    if curve is not None and curve not in ("Wk", "Wd", "Wf"):
+    speed = _speed(speed)
+    _check_params(params)
+    if curve is not None and (not isinstance(curve, str) or curve not in ("Wk", "Wd", "Wf")):
         raise ValueError(f"curve must be 'Wk', 'Wd', 'Wf' or None, got {curve!r}")
-    f = _grid(speed, band, points)
+    if isinstance(points, (bool, np.bool_)) or not isinstance(points, (int, np.integer)):
+        raise TypeError(f"points must be a whole number, got {type(points).__name__}")
+    if not 2 <= points <= MAX_POINTS:
+        raise ValueError(f"points must be from 2 to {MAX_POINTS} frequencies, got {points!r}")
+    _real("cutoff", cutoff, 0.0, above=True, unit="cycles/m")
+    band = _band(band)
+    f = _grid(speed, band, int(points))
     H = receptance(f, params)
     S = wheel_input_spectrum(f, speed, road_class, params.wheelbase, cutoff, band)
     response = H @ S @ np.conj(np.swapaxes(H, 1, 2))  # (F, 8, 8)
@@ -321,6 +373,30 @@ def comfort_map(
     >>> m.shape, bool(np.allclose(m[1] / m[0], 2))
     ((3, 2), True)
     """
+    if isinstance(dof, str):
+        try:
+            dof = dof_index(dof)
+        except ValueError as error:
+            raise ValueError(f"dof: {error}") from None
+    elif isinstance(dof, (bool, np.bool_)) or not isinstance(dof, (int, np.integer)):
+        raise TypeError(f"dof must be a DoF name or a column 0..7, got {type(dof).__name__}")
+    elif not 0 <= dof < 8:
+        raise ValueError(f"dof must be a DoF name or a column 0..7, got {dof!r}")
+    if isinstance(road_classes, (int, float, np.number)) or not hasattr(road_classes, "__iter__"):
+        raise TypeError("road_classes must be a sequence of classes (e.g. 'ABC') or Gd(n0)")
+    if isinstance(speeds, str) or not hasattr(speeds, "__iter__"):
+        raise TypeError("speeds must be a sequence of speeds in m/s")
+    speeds = [
+        _real(f"speeds[{i}]", v, MIN_SPEED, MAX_SPEED, unit="m/s") for i, v in enumerate(speeds)
+    ]
+    road_classes = list(road_classes)
+    for i, road_class in enumerate(road_classes):
+        try:
+            roughness_coefficient(road_class)
+        except (TypeError, ValueError) as error:
+            raise type(error)(f"road_classes[{i}]: {error}") from None
+    if not road_classes or not speeds:
+        raise ValueError("road_classes and speeds must not be empty")
     reference = "A"
     per_speed = np.array(
         [
