@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import Literal, NamedTuple
 
 import numpy as np
 
@@ -165,19 +165,19 @@ def _static_start(params, K, z0):
 
 
 def simulate(
-    road_class="H",
-    speed=10.0,
-    duration=20.0,
-    dt=1e-3,
-    params=BAJA,
-    seed=0,
-    method="fast",
-    tire_contact="linear",
-    bump_stops=None,
-    start="rest",
-    dampers=None,
-    springs=None,
-):
+    road_class: str | float = "H",
+    speed: float = 10.0,
+    duration: float = 20.0,
+    dt: float = 1e-3,
+    params: FullCarParameters = BAJA,
+    seed: int | None = 0,
+    method: Literal["fast", "textbook"] = "fast",
+    tire_contact: Literal["linear", "unilateral"] = "linear",
+    bump_stops: BumpStops | None = None,
+    start: Literal["rest", "equilibrium"] = "rest",
+    dampers: tuple | None = None,
+    springs: tuple | None = None,
+) -> SimulationResult:
     """Response of the full car to an ISO 8608 road at constant speed.
 
     Builds the road (Eqs. 4 and corrected 5), the wheel inputs with the rear
