@@ -142,7 +142,8 @@ def wheel_input_spectrum(
     road_class : str or float
         ISO 8608 class "A".."H" or Gd(n0) in m^3.
     wheelbase : float
-        Axle-to-axle distance l in m.
+        Axle-to-axle distance l in m, 0 to 20; 0 removes the rear wheels' delay (each rear
+        wheel then meets the front one's input at the same time).
     cutoff : float, optional
         Coherence cut-off v_l of Eq. 3 in cycles/m.
     band : (float, float), optional
@@ -163,7 +164,7 @@ def wheel_input_spectrum(
         raise ValueError(f"f must be from 0 to 1e300 Hz, got {f.max()!r}")
     speed = _speed(speed)
     roughness_coefficient(road_class)
-    wheelbase = _real("wheelbase", wheelbase, 0.0, 20.0, above=True, unit="m")
+    wheelbase = _real("wheelbase", wheelbase, 0.0, 20.0, unit="m")  # 0: no rear delay
     band = _band(band)
     gd = np.zeros_like(f)
     inside = (f >= band[0] * speed) & (f <= band[1] * speed) & (f > 0)

@@ -109,6 +109,10 @@ def test_solution_cells_are_tagged_and_hidden(path):
                 assert hidden.get("outputs_hidden") is True, (
                     f"{path.name} cell {index}: outputs not hidden"
                 )
+                assert not cell.outputs, f"{path.name} cell {index}: a solution's output is stored"
+                assert cell.source.startswith("# NBVAL_IGNORE_OUTPUT"), (
+                    f"{path.name} cell {index}: a solution must start with # NBVAL_IGNORE_OUTPUT"
+                )
 
 
 def test_every_exercise_key_is_registered_in_its_own_notebook():

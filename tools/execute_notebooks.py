@@ -3,7 +3,9 @@
     python tools/execute_notebooks.py                 # all of notebooks/*.ipynb
     python tools/execute_notebooks.py notebooks/01-road-profile.ipynb
 
-Run it after changing bajanb; nbval (in `pytest`) then checks the stored outputs.
+Run it after changing bajanb; nbval (in `pytest`) then checks the stored outputs. Cells
+tagged `solution` are run (their asserts count) but their outputs are not stored, so that no
+answer sits in the file; they start with `# NBVAL_IGNORE_OUTPUT`.
 """
 
 from __future__ import annotations
@@ -26,6 +28,9 @@ def execute(path):
     client.execute()
     for cell in notebook.cells:
         cell.get("metadata", {}).pop("execution", None)
+        if "solution" in cell.get("metadata", {}).get("tags", []) and cell.cell_type == "code":
+            cell.outputs = []  # no answer stored in the file (nbval ignores these cells' output)
+            cell.execution_count = None
     nbformat.write(notebook, path)
 
 
