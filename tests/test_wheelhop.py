@@ -9,6 +9,9 @@ from bajanb.wheelhop import BumpStops, ConvergenceError, newmark_contact
 G, MASS, K_TIRE = 9.80665, 10.0, 4.0e4
 DELTA = MASS * G / K_TIRE  # static deflection of the tire, m
 
+# the textbook Newton loop is the slow reference: marked slow, still in the README's command
+BOTH_METHODS = ["fast", pytest.param("textbook", marks=pytest.mark.slow)]
+
 
 def drop(height, steps, dt=1e-4, damping=0.0, **options):
     """A lone wheel on its tire, released `height` above first touch."""
@@ -29,7 +32,7 @@ def drop(height, steps, dt=1e-4, damping=0.0, **options):
     )
 
 
-@pytest.mark.parametrize("method", ["fast", "textbook"])
+@pytest.mark.parametrize("method", BOTH_METHODS)
 def test_dropped_wheel_settles_at_its_static_deflection(method):
     u, v, a, force = drop(0.05, 40_000, damping=150.0, method=method)  # 4 s
     assert abs(u[-1, 0]) < 1e-6  # u is measured from static equilibrium
@@ -37,7 +40,7 @@ def test_dropped_wheel_settles_at_its_static_deflection(method):
     assert force.min() >= 0
 
 
-@pytest.mark.parametrize("method", ["fast", "textbook"])
+@pytest.mark.parametrize("method", BOTH_METHODS)
 def test_flight_time_matches_ballistic(method):
     dt = 1e-4
     u, v, a, force = drop(0.05, 10_000, dt, method=method)
@@ -52,7 +55,7 @@ def test_flight_time_matches_ballistic(method):
     assert takeoff_speed == pytest.approx(np.sqrt(2 * G * 0.05), rel=1e-2)
 
 
-@pytest.mark.parametrize("method", ["fast", "textbook"])
+@pytest.mark.parametrize("method", BOTH_METHODS)
 def test_energy_does_not_grow_in_an_undamped_bounce(method):
     u, v, a, force = drop(0.05, 50_000, method=method)  # 5 s, about 10 bounces
     compression = np.maximum(DELTA - u[:, 0], 0)
@@ -61,7 +64,7 @@ def test_energy_does_not_grow_in_an_undamped_bounce(method):
     assert energy[-1] == pytest.approx(energy[0], rel=1e-2)
 
 
-@pytest.mark.parametrize("method", ["fast", "textbook"])
+@pytest.mark.parametrize("method", BOTH_METHODS)
 def test_quarter_car_below_lift_off_equals_the_linear_model(method):
     m_body, m_wheel, k_s, c_s, k_t, c_t = 250.0, 10.0, 15000.0, 1500.0, 40000.0, 150.0
     M = np.diag([m_body, m_wheel])
@@ -81,7 +84,7 @@ def test_quarter_car_below_lift_off_equals_the_linear_model(method):
     assert np.abs(u - u_lin).max() < 1e-9 * np.abs(u_lin).max()
 
 
-@pytest.mark.parametrize("method", ["fast", "textbook"])
+@pytest.mark.parametrize("method", BOTH_METHODS)
 def test_full_car_without_lift_off_equals_linear(method):
     lin = simulate("C", speed=10.0, duration=5.0, dt=1e-3)
     non = simulate("C", speed=10.0, duration=5.0, dt=1e-3, tire_contact="unilateral", method=method)
@@ -111,7 +114,7 @@ def test_bump_stops_limit_the_travel():
     assert travel_stopped < 0.02 + 0.02  # a stiff stop lets little past the limit
 
 
-@pytest.mark.parametrize("method", ["fast", "textbook"])
+@pytest.mark.parametrize("method", BOTH_METHODS)
 def test_convergence_failure_names_the_step(method):
     # tolerance 0 cannot be met: the fast path's check fails and hands the step to Newton
     zeros = np.zeros((10, 1))
@@ -129,7 +132,7 @@ def test_convergence_failure_names_the_step(method):
         )
 
 
-@pytest.mark.parametrize("method", ["fast", "textbook"])
+@pytest.mark.parametrize("method", BOTH_METHODS)
 def test_one_iteration_cannot_change_the_contact_set(method):
     # with a single Newton iteration the first touchdown (step 1010 at dt = 1e-4) fails
     with pytest.raises(ConvergenceError, match=r"step 1010 \(t = 0.101 s\) after 1 iterations"):
