@@ -283,7 +283,22 @@ def course_road(
 
 
 def position(course, t):
-    """Distance travelled x(t) in m (not wrapped) and speed in m/s at times t (s)."""
+    """Distance travelled x(t) in m (not wrapped) and speed in m/s at times t (s).
+
+    Parameters
+    ----------
+    course : Course
+        The lap, driven section after section at each section's speed.
+    t : array_like, shape (T,)
+        Times from the start of the first lap in s, >= 0.
+
+    Returns
+    -------
+    x : ndarray, shape (T,)
+        Distance from the start in m, growing over laps.
+    speed : ndarray, shape (T,)
+        Speed in m/s at each time.
+    """
     if not isinstance(course, Course):
         raise TypeError(f"course must be a Course, got {type(course).__name__}")
     t = _array("t", t)
@@ -347,7 +362,20 @@ def course_wheel_inputs(road, t, wheelbase):
 
 
 def section_at(course, x):
-    """Index of the section at distance x (m, any lap)."""
+    """Index of the section at distance x (m, any lap).
+
+    Parameters
+    ----------
+    course : Course
+        The lap.
+    x : array_like, shape (T,)
+        Distance along the course in m (laps repeat).
+
+    Returns
+    -------
+    ndarray of int, shape (T,)
+        Index into ``course.sections``.
+    """
     if not isinstance(course, Course):
         raise TypeError(f"course must be a Course, got {type(course).__name__}")
     x = _array("x", x)

@@ -108,6 +108,21 @@ class RideMetrics:
 def ride_metrics(road_class, speed, params=BAJA):
     """Ride comfort, suspension travel and road holding from the frequency domain.
 
+    Parameters
+    ----------
+    road_class : str or float
+        ISO 8608 class "A".."H" or Gd(n0) in m^3.
+    speed : float
+        Vehicle speed in m/s.
+    params : FullCarParameters, optional
+        The car (default Table 2's).
+
+    Returns
+    -------
+    RideMetrics
+        Seat a_w (Wk, m/s^2), the largest suspension-travel r.m.s. (m) and the largest
+        dynamic tire-load r.m.s. over static load (dimensionless).
+
     Examples
     --------
     >>> m = ride_metrics("C", 10.0)

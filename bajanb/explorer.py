@@ -263,7 +263,20 @@ def seat_response(
 
 @functools.lru_cache(maxsize=32)
 def baseline_response(road_class="H", speed_kmh=36.0):
-    """:func:`seat_response` of Table 2's car, cached per road class and speed."""
+    """:func:`seat_response` of Table 2's car, cached per road class and speed.
+
+    Parameters
+    ----------
+    road_class : str
+        ISO 8608 class "A".."H".
+    speed_kmh : float
+        Vehicle speed in km/h.
+
+    Returns
+    -------
+    SeatResponse
+        The grey baseline that the explorer draws behind the current setting.
+    """
     return seat_response(road_class, speed_kmh)
 
 
@@ -328,7 +341,20 @@ def readout(current, baseline=None):
 
 
 def readout_html(current, baseline, setting=""):
-    """The readout as an HTML table (the widget's), classes ``baseline`` and ``current``."""
+    """The readout as an HTML table (the widget's), classes ``baseline`` and ``current``.
+
+    Parameters
+    ----------
+    current, baseline : SeatResponse
+        The current setting's response and Table 2's car on the same road.
+    setting : dict
+        The slider values, printed above the table.
+
+    Returns
+    -------
+    str
+        HTML.
+    """
     rows = "".join(
         f"<tr><td>{label}</td><td class='baseline'>{base:.4g}</td>"
         f"<td class='current'>{now:.4g}</td><td>{_change(base, now)}</td><td>{unit}</td></tr>"
@@ -397,6 +423,16 @@ def nice_ceiling(value):
     The explorer's y-limits sit on this ladder, so a small change of the baseline keeps
     them, and it adds at most a third (a step of the ladder is at most 4/3).
 
+    Parameters
+    ----------
+    value : float
+        A positive number (an axis limit, in its own unit).
+
+    Returns
+    -------
+    float
+        The ladder value, in the unit of `value`.
+
     Examples
     --------
     >>> [nice_ceiling(v) for v in (0.7, 1.0, 1.3, 37.0, 81.0)]
@@ -413,6 +449,11 @@ def nice_ceiling(value):
 
 def mode_names(params=BAJA):
     """Natural frequencies and, per mode, the DoF that holds most of its kinetic energy.
+
+    Parameters
+    ----------
+    params : FullCarParameters, optional
+        The car (default Table 2's).
 
     Returns
     -------

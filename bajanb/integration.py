@@ -77,7 +77,21 @@ def _array(name, value, shape=None, low=-math.inf, above=False):
 
 
 def check_symmetric(name, matrix, size=None):
-    """Return `matrix` as a float array after checking it is square, finite and symmetric."""
+    """Return `matrix` as a float array after checking it is square, finite and symmetric.
+
+    Parameters
+    ----------
+    name : str
+        The argument's name, for the error message.
+    matrix : array_like, shape (n, n)
+        The matrix.
+    size : int or None, optional
+        Required n (that of M).
+
+    Returns
+    -------
+    ndarray, shape (n, n)
+    """
     matrix = _array(name, matrix)
     if matrix.ndim != 2 or matrix.shape[0] != matrix.shape[1] or matrix.size == 0:
         raise ValueError(f"{name} must be a square matrix, got shape {matrix.shape}")
@@ -90,7 +104,21 @@ def check_symmetric(name, matrix, size=None):
 
 
 def check_definite(name, matrix, semi=False):
-    """Raise ValueError unless the symmetric `matrix` is positive (semi-)definite."""
+    """Raise ValueError unless the symmetric `matrix` is positive (semi-)definite.
+
+    Parameters
+    ----------
+    name : str
+        The argument's name, for the error message.
+    matrix : ndarray, shape (n, n)
+        A symmetric matrix.
+    semi : bool, optional
+        Accept a zero eigenvalue (positive semi-definite).
+
+    Returns
+    -------
+    None
+    """
     eigenvalues = np.linalg.eigvalsh(matrix)
     tolerance = 1e-12 * max(np.abs(eigenvalues).max(), np.finfo(float).tiny)
     if semi and eigenvalues.min() < -tolerance:

@@ -348,6 +348,11 @@ def write_log(log, path, digits=6):
     path : str or os.PathLike
     digits : int, optional
         Significant digits per value.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
     """
     if not isinstance(log, Log):
         raise TypeError(f"log must be a Log, got {type(log).__name__}")
@@ -552,6 +557,16 @@ def _band(name, band):
 
 def class_of(gd_n0):
     """ISO 8608 class (Table 1 bounds, :data:`bajanb.road.CLASS_BOUNDS`) of a Gd(n0) in m^3.
+
+    Parameters
+    ----------
+    gd_n0 : float
+        Roughness coefficient Gd(n0) in m^3 (n0 = 0.1 cycles/m).
+
+    Returns
+    -------
+    str
+        "A".."H" (below A is A, above H is H).
 
     Examples
     --------
@@ -834,6 +849,15 @@ def example_log(duration=1200.0, fs=100.0, seed=13):
     Six vertical accelerations (:data:`LOG_CHANNELS`, m/s^2) and the speed (m/s), from
     :func:`synthetic_log` of Table 2's car with its suspension scaled by hidden factors.
 
+    Parameters
+    ----------
+    duration : float, optional
+        Length of the log in s.
+    fs : float, optional
+        Sampling rate in Hz.
+    seed : int, optional
+        Seed of the road and the sensor noise.
+
     Returns
     -------
     Log
@@ -843,7 +867,20 @@ def example_log(duration=1200.0, fs=100.0, seed=13):
 
 
 def write_example_log(path, duration=1200.0, fs=100.0, seed=13):
-    """Write :func:`example_log` as CSV (:func:`write_log`) and return the path."""
+    """Write :func:`example_log` as CSV (:func:`write_log`) and return the path.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The CSV file to write.
+    duration, fs, seed : float, float, int, optional
+        As :func:`example_log`: length in s, sampling rate in Hz, seed.
+
+    Returns
+    -------
+    str or os.PathLike
+        `path`.
+    """
     write_log(example_log(duration, fs, seed), path)
     return path
 

@@ -194,6 +194,16 @@ def _check_params(params):
 def roughness_coefficient(road_class):
     """Gd(n0) in m^3 of an ISO 8608 class letter "A".."H", or of Gd(n0) given in m^3.
 
+    Parameters
+    ----------
+    road_class : str or float
+        Class letter (either case) or Gd(n0) in m^3.
+
+    Returns
+    -------
+    float
+        Gd(n0) in m^3 (n0 = 0.1 cycles/m).
+
     Examples
     --------
     >>> roughness_coefficient("c"), roughness_coefficient(1e-3)

@@ -346,7 +346,21 @@ class Spring(_PiecewiseLinear):
 
 
 def axle_pair(value, kind, name):
-    """(front, rear) of `kind` objects from a pair, or None; names `name` in errors."""
+    """(front, rear) of `kind` objects from a pair, or None; names `name` in errors.
+
+    Parameters
+    ----------
+    value : (front, rear) pair or None
+        Per-axle Damper or Spring objects.
+    kind : type
+        ``Damper`` or ``Spring``.
+    name : str
+        The argument's name, for the error message.
+
+    Returns
+    -------
+    tuple of two `kind`, or None
+    """
     if value is None:
         return None
     if not (isinstance(value, (tuple, list)) and len(value) == 2):
