@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import pathlib
 from dataclasses import dataclass
 
 import numpy as np
@@ -44,3 +45,13 @@ def class_h():
         return _class_h(float(duration), float(dt))
 
     return build
+
+
+BROWSER_TESTS = pathlib.Path(__file__).parent / "browser"
+
+
+def pytest_collection_modifyitems(items):
+    """Every test in tests/browser drives a real JupyterLab in Chromium: marked ``browser``."""
+    for item in items:
+        if BROWSER_TESTS in pathlib.Path(str(item.fspath)).parents:
+            item.add_marker(pytest.mark.browser)
