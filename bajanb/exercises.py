@@ -237,9 +237,12 @@ def _front_travel_rms_class_d_15():
 
 
 @answer(
-    "02.3", rtol=0.02, hint="minimise a / c + b c: c = sqrt(a / b) = k_s sqrt((m_s + m_u) / k_t)."
+    "02.3",
+    rtol=0.02,
+    hint="tire load: c = sqrt(a / b), a = k_s^2 M^2 / m_s + m_u (k_t - k_s M / m_s)^2, "
+    "b = k_t M^2 / m_s^2.",
 )
-def _rear_comfort_damping_stiffer_spring():
+def _rear_road_holding_damping_stiffer_spring():
     import dataclasses
 
     from .quartercar import BAJA_REAR, optimum_damping
@@ -247,7 +250,7 @@ def _rear_comfort_damping_stiffer_spring():
     stiffer = dataclasses.replace(
         BAJA_REAR, suspension_stiffness=1.5 * BAJA_REAR.suspension_stiffness
     )
-    return optimum_damping(stiffer, "comfort")  # N s/m
+    return optimum_damping(stiffer, "road_holding")  # N s/m
 
 
 @answer("02.4", rtol=0.02, hint="the variance grows as v: solve var(v) = (F_static / 3)^2 for v.")
@@ -277,13 +280,24 @@ def _rigid_seat_bounce():
     return modal.modal_analysis(M, K).frequencies[0]
 
 
-@answer("03.2", rtol=0.005, hint="k2 + k6 over m3, square root, over 2 pi")
-def _front_wheel_hop_quarter_car():
-    from . import fullcar
+@answer(
+    "03.2",
+    rtol=0.003,
+    hint="front_wheel_mass=10.0; modal_analysis; the mode with FR and FL dominant and of one sign",
+)
+def _heavier_front_wheels_in_phase_mode():
+    import dataclasses
 
-    p = fullcar.BAJA
-    stiffness = p.front_suspension_stiffness + p.front_tire_stiffness
-    return np.sqrt(stiffness / p.front_wheel_mass) / (2 * np.pi)
+    from . import fullcar, modal
+
+    heavy = dataclasses.replace(fullcar.BAJA, front_wheel_mass=10.0)
+    M, _, K = fullcar.matrices(heavy)
+    result = modal.modal_analysis(M, K)
+    shapes = result.shapes
+    front = np.abs(shapes[4:6]).min(axis=0) >= 0.5 * np.abs(shapes).max(axis=0)
+    in_phase = front & (shapes[4] * shapes[5] > 0)
+    (mode,) = np.flatnonzero(in_phase)
+    return result.frequencies[mode]  # Hz
 
 
 @answer(
