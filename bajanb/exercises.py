@@ -16,7 +16,6 @@ removed by ``tools/student_edition.py`` from the copy a teacher hands out.
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -426,23 +425,35 @@ def _seat_exponent_10_to_20():
 # --- notebook 07 ---
 
 
-@answer("07.1", rtol=0.0, atol=0.2, hint="sweep damping_scale 0.5, 1, ..., 4 (seat_response)")
-@functools.cache
-def _best_damping():
-    from .explorer import seat_response
+@answer(
+    "07.1",
+    rtol=0.01,
+    hint="minimise bb.spectral_response('H', 10.0, params=car(damping_scale=s, "
+    "seat_stiffness_scale=0.5), curve='Wk').weighted_acceleration_rms[0] over s in [0.25, 4]",
+)
+def _lowest_aw_with_soft_cushion():
+    import scipy.optimize
 
-    scales = np.arange(1, 9) * 0.5
-    a_w = [seat_response("H", 36.0, damping_scale=s).seat_weighted_rms for s in scales]
-    return float(scales[int(np.argmin(a_w))])
+    from .explorer import car
+    from .spectral import spectral_response
+
+    def seat_aw(scale):
+        params = car(damping_scale=scale, seat_stiffness_scale=0.5)
+        return spectral_response("H", 10.0, params=params, curve="Wk").weighted_acceleration_rms[0]
+
+    lowest = scipy.optimize.minimize_scalar(seat_aw, bounds=(0.25, 4.0), method="bounded")
+    return lowest.fun  # m/s^2
 
 
-@answer("07.2", rtol=1e-6, hint="a linear model: one ISO class is 4 times the road PSD")
-def _class_ratio():
-    from .explorer import seat_response
+@answer(
+    "07.2",
+    rtol=0.02,
+    hint="bb.spectral_response('E', 54 / 3.6, curve='Wk').weighted_acceleration_rms[0], in m/s^2",
+)
+def _class_e_aw_at_54_kmh():
+    from .spectral import spectral_response
 
-    best = _best_damping()
-    high = seat_response("H", 36.0, damping_scale=best).seat_weighted_rms
-    return high / seat_response("C", 36.0, damping_scale=best).seat_weighted_rms
+    return spectral_response("E", 54.0 / 3.6, curve="Wk").weighted_acceleration_rms[0]  # m/s^2
 
 
 # --- notebook 08 ---
