@@ -555,11 +555,18 @@ def _bottom_out_with_firmer_high_speed_bump():
     return bottom_out_height(0.10, dampers=(firmer, firmer))
 
 
-@answer("11.2", rtol=1e-3, hint="in free fall h = g t^2 / 2 until the tires touch, in s")
-def _first_contact_from_half_a_metre():
+@answer(
+    "11.2",
+    rtol=0.01,
+    hint="drop_test(height=0.5, duration=1.0, bump_stops=BumpStops()).energy(): "
+    "'dampers' over 'potential_lost'",
+)
+def _damper_share_of_a_half_metre_drop():
     from .droptest import drop_test
+    from .wheelhop import BumpStops
 
-    return drop_test(height=0.5, duration=0.6).first_contact
+    balance = drop_test(height=0.5, duration=1.0, bump_stops=BumpStops()).energy()
+    return balance["dampers"] / balance["potential_lost"]  # dimensionless
 
 
 # --- notebook 12 ---
