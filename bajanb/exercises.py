@@ -588,11 +588,14 @@ def _whoops_slower_linear():
 
 @answer(
     "12.2",
-    rtol=0.03,
-    hint="as in exercise 1, with tire_contact='unilateral' in both runs",
+    rtol=0.01,
+    hint="bajanb.lift_off_probability('G', speed) at 10/3.6 and 15/3.6 m/s; divide the "
+    "front-right entries (index 0), slow by base",
 )
-def _whoops_slower_unilateral():
-    return _whoops_vdv_factor("unilateral")
+def _whoops_slower_pull_share():
+    from .spectral import lift_off_probability
+
+    return lift_off_probability("G", 10 / 3.6)[0] / lift_off_probability("G", 15 / 3.6)[0]
 
 
 @answer("12.3", hint="the name of the section, as a str, from RideStatistics.section_dose")
