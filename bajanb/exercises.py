@@ -413,13 +413,20 @@ def _roll_to_heave_input_at_10_m():
     return (1 - root) / (1 + root)  # dimensionless
 
 
-@answer("06.4", rtol=0.02, hint="log(rms(20) / rms(10)) / log(2), rms from spectral_response.")
+@answer(
+    "06.4",
+    rtol=0.01,
+    hint="log(a_w(20) / a_w(10)) / log(2), a_w from "
+    "spectral_response('C', v, curve='Wk').weighted_acceleration_rms[0].",
+)
 def _seat_exponent_10_to_20():
     import math
 
     from .spectral import spectral_response
 
-    low, high = (spectral_response("C", v).acceleration_rms[0] for v in (10.0, 20.0))
+    low, high = (
+        spectral_response("C", v, curve="Wk").weighted_acceleration_rms[0] for v in (10.0, 20.0)
+    )
     return math.log(high / low) / math.log(2.0)  # dimensionless
 
 
