@@ -426,13 +426,20 @@ def _roll_to_heave_input_at_10_m():
     return (1 - root) / (1 + root)  # dimensionless
 
 
-@answer("06.4", rtol=0.02, hint="log(rms(20) / rms(10)) / log(2), rms from spectral_response.")
+@answer(
+    "06.4",
+    rtol=0.01,
+    hint="log(a_w(20) / a_w(10)) / log(2), a_w from "
+    "spectral_response('C', v, curve='Wk').weighted_acceleration_rms[0].",
+)
 def _seat_exponent_10_to_20():
     import math
 
     from .spectral import spectral_response
 
-    low, high = (spectral_response("C", v).acceleration_rms[0] for v in (10.0, 20.0))
+    low, high = (
+        spectral_response("C", v, curve="Wk").weighted_acceleration_rms[0] for v in (10.0, 20.0)
+    )
     return math.log(high / low) / math.log(2.0)  # dimensionless
 
 
@@ -620,11 +627,14 @@ def _whoops_slower_linear():
 
 @answer(
     "12.2",
-    rtol=0.03,
-    hint="as in exercise 1, with tire_contact='unilateral' in both runs",
+    rtol=0.01,
+    hint="bajanb.lift_off_probability('G', speed) at 10/3.6 and 15/3.6 m/s; divide the "
+    "front-right entries (index 0), slow by base",
 )
-def _whoops_slower_unilateral():
-    return _whoops_vdv_factor("unilateral")
+def _whoops_slower_pull_share():
+    from .spectral import lift_off_probability
+
+    return lift_off_probability("G", 10 / 3.6)[0] / lift_off_probability("G", 15 / 3.6)[0]
 
 
 @answer("12.3", hint="the name of the section, as a str, from RideStatistics.section_dose")
