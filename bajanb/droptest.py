@@ -41,7 +41,7 @@ from .fullcar import (
 )
 from .fullcar import tire_damping as _tire_damping
 from .fullcar import tire_stiffness as _tire_stiffness
-from .shocks import car_shock_links
+from .shocks import car_shock_links, contact_structure
 from .wheelhop import BumpStops, newmark_contact
 
 TRANSLATIONS = np.array([0, 1, 4, 5, 6, 7])
@@ -249,20 +249,14 @@ def drop_test(
             f"duration={duration} s is too short to land from height={height} m "
             f"(first contact at {fall:.4g} s)"
         )
-    M, C, K = matrices(params)
+    M, _, _ = matrices(params)
     kt, ct = _tire_stiffness(params), _tire_damping(params)
     wheels = np.arange(4, 8)
-    K, C = K.copy(), C.copy()
-    K[wheels, wheels] -= kt
-    C[wheels, wheels] -= ct
+    # the car without tires (and without the suspension links that tables carry)
+    C, K, links = contact_structure(params, dampers, springs, at_static=False)
     static_links, _, _ = car_shock_links(params, dampers, springs, at_static=True, gravity=gravity)
     ratios = np.array([s.motion_ratio for s in static_links.springs])
     stop_reference = -static_links.spring_travel / ratios  # static stretch from free length
-    links = None
-    if dampers is not None or springs is not None:
-        links, linear_K, linear_C = car_shock_links(params, dampers, springs, at_static=False)
-        K -= linear_K
-        C -= linear_C
     weight = np.zeros(8)
     weight[TRANSLATIONS] = -np.diag(M)[TRANSLATIONS] * gravity
     u0 = np.zeros(8)

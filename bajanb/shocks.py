@@ -461,7 +461,7 @@ def car_shock_links(params, dampers=None, springs=None, at_static=True, gravity=
     return links, rows.T @ (stiffness[:, None] * rows), rows.T @ (damping[:, None] * rows)
 
 
-def contact_structure(params, dampers=None, springs=None):
+def contact_structure(params, dampers=None, springs=None, at_static=True):
     """The car without its tires for the Newton-Raphson Newmark, with or without shock tables.
 
     :func:`bajanb.wheelhop.newmark_contact` adds the tire forces itself, and, when the
@@ -474,6 +474,9 @@ def contact_structure(params, dampers=None, springs=None):
         The car.
     dampers, springs : (front, rear) pair of Damper / Spring, or None, optional
         Per-axle tables; None keeps Table 2's linear wheel rates.
+    at_static : bool, optional
+        As in :func:`car_shock_links`: the tables' travel measured from the static ride
+        height (True) or from the springs' free length (False, the drop test).
 
     Returns
     -------
@@ -504,5 +507,5 @@ def contact_structure(params, dampers=None, springs=None):
     structure_C, structure_K = structure_matrices(params)
     if dampers is None and springs is None:
         return structure_C, structure_K, None
-    links, linear_K, linear_C = car_shock_links(params, dampers, springs)
+    links, linear_K, linear_C = car_shock_links(params, dampers, springs, at_static=at_static)
     return structure_C - linear_C, structure_K - linear_K, links
