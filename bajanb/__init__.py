@@ -51,7 +51,7 @@ from .comfort import (
     weight,
     weighting_response,
 )
-from .course import BAJA_ENDURANCE_LAP, BAJA_ENDURANCE_LAP_WITH_OBSTACLES, Course, Section
+from .course import BAJA_ENDURANCE_LAP, Course, Section
 from .droptest import DropTestResult, drop_test
 from .endurance import RideStatistics, ride_statistics
 from .fullcar import (
@@ -109,7 +109,6 @@ from .wheelhop import BumpStops, ConvergenceError
 __version__ = "0.1.0"
 
 __all__ = [
-    "BAJA_ENDURANCE_LAP_WITH_OBSTACLES",
     "Bump",
     "Damper",
     "DropTestResult",

@@ -110,6 +110,23 @@ class Course:
         """m/s."""
         return max(s.speed for s in self.sections)
 
+    def without_obstacles(self):
+        """The same course with every section's obstacles removed (its random road alone).
+
+        Returns
+        -------
+        Course
+
+        Examples
+        --------
+        >>> bare = BAJA_ENDURANCE_LAP.without_obstacles()
+        >>> [len(s.obstacles) for s in bare.sections]
+        [0, 0, 0, 0, 0, 0, 0]
+        >>> bare.lap_length == BAJA_ENDURANCE_LAP.lap_length
+        True
+        """
+        return Course(tuple(replace(s, obstacles=()) for s in self.sections), self.transition)
+
 
 BAJA_ENDURANCE_LAP = Course(
     (
@@ -117,35 +134,34 @@ BAJA_ENDURANCE_LAP = Course(
         Section("woods trail", "D", 300.0, 30 / 3.6),
         Section("rock garden", "F", 80.0, 10 / 3.6),
         Section("whoops", "G", 60.0, 15 / 3.6),
-        Section("gravel sweepers", "D", 250.0, 45 / 3.6),
-        Section("mud and logs", "E", 100.0, 15 / 3.6),
+        Section(
+            "gravel sweepers",
+            "D",
+            250.0,
+            45 / 3.6,
+            obstacles=(Jump(height=0.15, length=4.0, position=120.0),),
+        ),
+        Section(
+            "mud and logs",
+            "E",
+            100.0,
+            15 / 3.6,
+            obstacles=(LogObstacle(diameter=0.15, position=50.0),),
+        ),
         Section("back straight", "C", 200.0, 50 / 3.6),
     )
 )
 """An illustrative 1.14 km Baja SAE endurance lap (not a measured track). Its features are
 the usual ones of Baja endurance courses (straights, wooded trail, rock garden, whoops,
 mud and logs); each surface gets the ISO 8608 class usually read for it (graded dirt and
-gravel C to D, rough trail E, rocks F, whoops G); speeds are typical of a Baja car there."""
+gravel C to D, rough trail E, rocks F, whoops G); speeds are typical of a Baja car there.
 
-
-def _with_obstacles(course, obstacles):
-    sections = tuple(
-        replace(s, obstacles=obstacles[s.name]) if s.name in obstacles else s
-        for s in course.sections
-    )
-    return Course(sections, course.transition)
-
-
-BAJA_ENDURANCE_LAP_WITH_OBSTACLES = _with_obstacles(
-    BAJA_ENDURANCE_LAP,
-    {
-        "gravel sweepers": (Jump(height=0.4, length=2.5, position=120.0),),
-        "mud and logs": (LogObstacle(diameter=0.15, position=50.0),),
-    },
-)
-""":data:`BAJA_ENDURANCE_LAP` with one jump (a 2.5 m ramp to a 0.4 m lip, taken at
-45 km/h, 120 m into the gravel sweepers) and one 15 cm log across the track (50 m into
-mud and logs, at 15 km/h). Illustrative, like the lap; notebook 11 drives it."""
+Two obstacles sit on the random road: one jump, a 4 m take-off ramp to a 0.15 m lip
+taken at 45 km/h, 120 m into the gravel sweepers, and one 15 cm log across the track,
+50 m into mud and logs, taken at 15 km/h. The jump is sized so that the car, with
+unilateral tires, stays inside the small-angle model (pitch below
+:data:`bajanb.simulation.ANGLE_LIMIT`); notebook 11 flies a bigger one.
+:meth:`Course.without_obstacles` gives the random road alone."""
 
 
 @dataclass(frozen=True)

@@ -49,6 +49,7 @@ from .integration import newmark_chunk, newmark_stream, newmark_stream_state
 from .progress import ProgressBar
 from .road import ISO_BAND, _real, roughness_coefficient
 from .shocks import contact_structure
+from .simulation import Validity, _beyond, _validity
 from .wheelhop import BumpStops, ConvergenceError, newmark_contact
 
 STATIONARY_LAP_MAX = 20_000.0
@@ -95,6 +96,10 @@ class RideStatistics:
         (tire force zero); None for linear tires, which never leave the ground.
     section_weighted_rms : dict of str to float
         The seat's a_w (Wk, m/s^2) over the time spent in each course section.
+    validity : Validity
+        Whether the body stayed inside the small-angle model (largest |pitch| and |roll|
+        over the run, as in :attr:`bajanb.simulation.SimulationResult.validity`); with
+        unilateral tires a run beyond it also gives a RuntimeWarning.
     """
 
     duration: float
@@ -113,6 +118,7 @@ class RideStatistics:
     tire_contact: str = "linear"
     airborne_fraction: np.ndarray | None = None
     section_weighted_rms: dict | None = None
+    validity: Validity | None = None
 
 
 def _as_course(course_or_road_class, speed, duration):
@@ -393,6 +399,8 @@ def ride_statistics(
     section_count = np.zeros(len(course.sections))
     bar = ProgressBar(steps * dt, progress)
     previous_x = np.empty(0)
+    max_pitch = max_roll = 0.0
+    beyond = 0
     if tire_contact == "linear":
         chunks = _linear_chunks(params, road, steps, chunk_steps, dt)
     else:
@@ -404,6 +412,9 @@ def ride_statistics(
         first, done = done, done + u.shape[0]
         squares += np.sum(a**2, axis=0)
         travel = np.maximum(travel, np.abs(u @ rows.T).max(axis=0))
+        max_pitch = max(max_pitch, float(np.abs(u[:, 2]).max()))
+        max_roll = max(max_roll, float(np.abs(u[:, 3]).max()))
+        beyond += int(np.count_nonzero(_beyond(u)))
         off += np.sum(off_ground, axis=0)
         weighted, filter_state = weight_chunk(a[:, 0], design, filter_state)
         # the weighting lags by `lag` samples: drop its start-up, attribute doses by x
@@ -451,4 +462,5 @@ def ride_statistics(
         tire_contact=tire_contact,
         airborne_fraction=None if tire_contact == "linear" else off / steps,
         section_weighted_rms=section_rms,
+        validity=_validity(max_pitch, max_roll, beyond / steps, tire_contact, stacklevel=3),
     )

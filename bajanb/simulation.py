@@ -48,12 +48,16 @@ class Validity(NamedTuple):
         Largest |pitch| and |roll| in rad.
     angle_limit : float
         rad.
+    fraction_beyond : float
+        Share of the time steps (0 to 1) at which |pitch| or |roll| exceeded
+        `angle_limit`: a brief excursion differs from a run that left the model.
     """
 
     small_angles: bool
     max_pitch: float
     max_roll: float
     angle_limit: float
+    fraction_beyond: float = 0.0
 
 
 class DofResponse(NamedTuple):
@@ -332,17 +336,28 @@ def simulate(
     )
 
 
-def _check_small_angles(u, tire_contact):
+def _check_small_angles(u, tire_contact, stacklevel=3):
     """The run's :class:`Validity`; a RuntimeWarning when unilateral tires left its range."""
     pitch, roll = float(np.abs(u[:, 2]).max()), float(np.abs(u[:, 3]).max())
-    validity = Validity(max(pitch, roll) <= ANGLE_LIMIT, pitch, roll, ANGLE_LIMIT)
+    beyond = int(np.count_nonzero(_beyond(u)))
+    return _validity(pitch, roll, beyond / u.shape[0], tire_contact, stacklevel + 1)
+
+
+def _beyond(u):
+    """Steps (rows of u, shape (T, 8)) where |pitch| or |roll| exceeds ANGLE_LIMIT."""
+    return np.maximum(np.abs(u[:, 2]), np.abs(u[:, 3])) > ANGLE_LIMIT
+
+
+def _validity(pitch, roll, fraction, tire_contact, stacklevel):
+    """:class:`Validity` from the largest |pitch| and |roll| (rad), with the warning."""
+    validity = Validity(max(pitch, roll) <= ANGLE_LIMIT, pitch, roll, ANGLE_LIMIT, fraction)
     if tire_contact == "unilateral" and not validity.small_angles:
         warnings.warn(
             f"the car pitched up to {pitch:.3g} rad and rolled up to {roll:.3g} rad, beyond "
-            f"the small-angle model's limit of {ANGLE_LIMIT} rad: the result is not physical "
-            "(result.validity records it)",
+            f"the small-angle model's limit of {ANGLE_LIMIT} rad for {100 * fraction:.2g} % "
+            "of the time: the result is not physical there (result.validity records it)",
             RuntimeWarning,
-            stacklevel=3,
+            stacklevel=stacklevel,
         )
     return validity
 

@@ -395,3 +395,46 @@ def test_shock_tables_need_unilateral_tires():
 
     with pytest.raises(ValueError, match="dampers and springs need"):
         ride_statistics("E", 10.0, duration=2.0, dampers=(Damper.linear(1500.0),) * 2)
+
+
+@pytest.mark.slow
+def test_chunk_lengths_agree_over_the_example_lap_with_its_jump_and_log():
+    """One lap of the example course (jump and log included) with hopping tires."""
+    steps = round(BAJA_ENDURANCE_LAP.lap_time / 1e-3)
+    runs = [
+        ride_statistics(
+            BAJA_ENDURANCE_LAP, duration=steps * 1e-3, chunk=chunk, tire_contact="unilateral"
+        )
+        for chunk in (60.0, 9.0)
+    ]
+    for name in ("seat_weighted_rms", "seat_vdv", "seat_mtvv"):
+        assert getattr(runs[1], name) == pytest.approx(getattr(runs[0], name), rel=0.01), name
+    assert np.allclose(runs[1].airborne_fraction, runs[0].airborne_fraction, rtol=0.01)
+    # the jump and the log each hold a measurable share of the lap's dose
+    for section in ("gravel sweepers", "mud and logs"):
+        assert runs[0].section_dose[section] > 0.02, section
+
+
+def test_the_race_records_whether_it_stayed_inside_the_small_angle_model():
+    import warnings
+
+    smooth = Course((Section("smooth", "A", 40.0, 10.0),))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        calm = ride_statistics(smooth, duration=3.0, tire_contact="unilateral")
+    assert calm.validity.small_angles and calm.validity.fraction_beyond == 0.0
+    assert 0.0 < calm.validity.max_pitch < 0.01
+    # the hopping sections pitch and roll the body past 0.2 rad now and then: recorded, and
+    # a warning says how far and how often
+    with pytest.warns(RuntimeWarning, match=r"small-angle model's limit of 0\.2 rad for"):
+        rough = ride_statistics(ROUGH, duration=30.0, tire_contact="unilateral")
+    assert not rough.validity.small_angles
+    assert max(rough.validity.max_pitch, rough.validity.max_roll) > rough.validity.angle_limit
+    assert 0.0 < rough.validity.fraction_beyond < 0.1
+    # linear tires: recorded the same way, without a warning (as in simulate)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        glued = ride_statistics(ROUGH, duration=30.0)
+    assert 0.0 <= glued.validity.fraction_beyond <= 1.0
+    pieces = ride_statistics(ROUGH, duration=30.0, chunk=5.0)
+    assert pieces.validity == glued.validity  # maxima and counts do not depend on chunking

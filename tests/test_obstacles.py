@@ -5,7 +5,6 @@ import pytest
 
 from bajanb.course import (
     BAJA_ENDURANCE_LAP,
-    BAJA_ENDURANCE_LAP_WITH_OBSTACLES,
     Course,
     Section,
     course_road,
@@ -111,17 +110,41 @@ def test_course_road_adds_obstacles_to_the_random_road():
     assert np.abs(np.gradient(added[1], road.dx) - (road.slope - bare.slope)[1]).max() < 1e-9
 
 
-def test_default_lap_has_no_obstacles_and_the_example_lap_two():
-    assert all(section.obstacles == () for section in BAJA_ENDURANCE_LAP.sections)
-    kinds = [type(o) for s in BAJA_ENDURANCE_LAP_WITH_OBSTACLES.sections for o in s.obstacles]
+def test_the_example_lap_holds_one_jump_and_one_log():
+    kinds = [type(o) for s in BAJA_ENDURANCE_LAP.sections for o in s.obstacles]
     assert sorted(k.__name__ for k in kinds) == ["Jump", "LogObstacle"]
-    plain = course_road(BAJA_ENDURANCE_LAP, seed=1)
-    assert np.array_equal(
-        plain.height, course_road(BAJA_ENDURANCE_LAP, seed=1, enveloping=None).height
-    )
-    with_obstacles = course_road(BAJA_ENDURANCE_LAP_WITH_OBSTACLES, seed=1)
+    bare = BAJA_ENDURANCE_LAP.without_obstacles()
+    assert all(section.obstacles == () for section in bare.sections)
+    assert [s.name for s in bare.sections] == [s.name for s in BAJA_ENDURANCE_LAP.sections]
+    plain = course_road(bare, seed=1)
+    assert np.array_equal(plain.height, course_road(bare, seed=1, enveloping=None).height)
+    with_obstacles = course_road(BAJA_ENDURANCE_LAP, seed=1)
     changed = np.nonzero(np.any(with_obstacles.height != plain.height, axis=0))[0] * plain.dx
     assert changed.min() > 709.7 and changed.max() < 890.4  # the jump at 710 m, the log at 890 m
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_the_example_lap_jump_and_log_stay_inside_the_small_angle_model(seed):
+    """The lap's obstacles are sized for the model: over the jump (lands in the air time) and
+    the log, with unilateral tires, |pitch| and |roll| stay below ANGLE_LIMIT."""
+    import warnings
+
+    from bajanb.simulation import ANGLE_LIMIT, simulate_course
+
+    sections = BAJA_ENDURANCE_LAP.sections
+    at = {s.name: sum(p.length / p.speed for p in sections[:i]) for i, s in enumerate(sections)}
+    jump = at["gravel sweepers"] + 120.0 / sections[4].speed
+    log = at["mud and logs"] + 50.0 / sections[5].speed
+    for start in (jump - 2.0, log - 2.0):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # no small-angle warning
+            r = simulate_course(BAJA_ENDURANCE_LAP, 5.0, start=start, seed=seed)
+        assert r.validity.small_angles
+        assert max(r.validity.max_pitch, r.validity.max_roll) < ANGLE_LIMIT
+        assert r.validity.fraction_beyond == 0.0
+    # and the jump does fly: every wheel leaves the ground after the lip
+    r = simulate_course(BAJA_ENDURANCE_LAP, 5.0, start=jump - 2.0, seed=seed)
+    assert np.all(np.any(r.tire_force <= 0.0, axis=0))
 
 
 def test_a_log_under_one_side_rolls_the_car():
