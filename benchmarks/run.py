@@ -272,7 +272,7 @@ def bench_endurance(quick):
             text=True,
         ).stdout.split()
         seconds, cpu, peak_kib, a_w, vdv, airborne = map(float, out)
-        result = f"a_w {a_w:.2f} m/s^2, VDV {vdv:.1f} m/s^1.75"
+        result = f"a_w {a_w:.3f} m/s^2, VDV {vdv:.2f} m/s^1.75"
         if airborne >= 0:
             result += f", most airborne wheel {100 * airborne:.1f} % of the time"
         rows += [
