@@ -155,3 +155,18 @@ def test_equilibrium_start_unilateral_matches_linear_while_the_tires_stay_down()
 def test_start_must_be_named():
     with pytest.raises(ValueError, match="start must be"):
         simulate("C", 8.0, duration=1.0, start="moving")
+
+
+def test_validity_records_the_share_of_time_past_the_small_angle_limit():
+    import warnings
+
+    from bajanb.simulation import ANGLE_LIMIT
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        wild = simulate("H", speed=100 / 3.6, duration=5.0, tire_contact="unilateral")
+    past = np.maximum(np.abs(wild.u[:, 2]), np.abs(wild.u[:, 3])) > ANGLE_LIMIT
+    assert wild.validity.fraction_beyond == pytest.approx(past.mean(), abs=1e-15)
+    assert 0.0 < wild.validity.fraction_beyond < 1.0
+    calm = simulate("A", speed=10.0, duration=2.0)
+    assert calm.validity.fraction_beyond == 0.0
