@@ -100,6 +100,9 @@ class RideStatistics:
         Whether the body stayed inside the small-angle model (largest |pitch| and |roll|
         over the run, as in :attr:`bajanb.simulation.SimulationResult.validity`); with
         unilateral tires a run beyond it also gives a RuntimeWarning.
+    section_max_angle : dict of str to float
+        Largest |pitch| or |roll| (rad) in each course section: where the run came
+        nearest to, or went past, `validity.angle_limit`.
     """
 
     duration: float
@@ -119,6 +122,7 @@ class RideStatistics:
     airborne_fraction: np.ndarray | None = None
     section_weighted_rms: dict | None = None
     validity: Validity | None = None
+    section_max_angle: dict | None = None
 
 
 def _as_course(course_or_road_class, speed, duration):
@@ -401,6 +405,7 @@ def ride_statistics(
     previous_x = np.empty(0)
     max_pitch = max_roll = 0.0
     beyond = 0
+    section_angle = np.zeros(len(course.sections))
     if tire_contact == "linear":
         chunks = _linear_chunks(params, road, steps, chunk_steps, dt)
     else:
@@ -415,6 +420,8 @@ def ride_statistics(
         max_pitch = max(max_pitch, float(np.abs(u[:, 2]).max()))
         max_roll = max(max_roll, float(np.abs(u[:, 3]).max()))
         beyond += int(np.count_nonzero(_beyond(u)))
+        angle = np.maximum(np.abs(u[:, 2]), np.abs(u[:, 3]))
+        np.maximum.at(section_angle, section_at(course, x), angle)
         off += np.sum(off_ground, axis=0)
         weighted, filter_state = weight_chunk(a[:, 0], design, filter_state)
         # the weighting lags by `lag` samples: drop its start-up, attribute doses by x
@@ -445,6 +452,10 @@ def ride_statistics(
         square[name], count[name] = square.get(name, 0.0) + sq, count.get(name, 0) + n
     # a_w of each section (a section the run never reached has none)
     section_rms = {name: math.sqrt(square[name] / count[name]) for name in count if count[name]}
+    angles = {}
+    for name, angle in zip(names, section_angle, strict=True):  # a section the run reached
+        if count[name]:
+            angles[name] = max(angles.get(name, 0.0), float(angle))
     return RideStatistics(
         duration=total,
         rms_acceleration=np.sqrt(squares / steps),
@@ -463,4 +474,5 @@ def ride_statistics(
         airborne_fraction=None if tire_contact == "linear" else off / steps,
         section_weighted_rms=section_rms,
         validity=_validity(max_pitch, max_roll, beyond / steps, tire_contact, stacklevel=3),
+        section_max_angle=angles,
     )

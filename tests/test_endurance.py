@@ -438,3 +438,9 @@ def test_the_race_records_whether_it_stayed_inside_the_small_angle_model():
     assert 0.0 <= glued.validity.fraction_beyond <= 1.0
     pieces = ride_statistics(ROUGH, duration=30.0, chunk=5.0)
     assert pieces.validity == glued.validity  # maxima and counts do not depend on chunking
+    # the largest angle, section by section: its maximum is the run's
+    for stats in (calm, rough, glued):
+        largest = max(stats.validity.max_pitch, stats.validity.max_roll)
+        assert max(stats.section_max_angle.values()) == largest
+    assert set(rough.section_max_angle) == {"rock garden", "whoops"}
+    assert pieces.section_max_angle == glued.section_max_angle
