@@ -76,7 +76,8 @@ seat_y by their start), in kg, kg m^2, N/m, N s/m and m: wide, but physical."""
 
 
 # Argument checks. The same short block sits in each core module (road, fullcar, modal,
-# integration, comfort), so that each one can be copied alone; keep the copies alike.
+# integration, comfort) and in quartercar, so that each one can be copied alone; keep the
+# copies alike.
 
 
 def _real(name, value, low=-math.inf, high=math.inf, above=False, unit=""):

@@ -29,7 +29,8 @@ import scipy.signal
 from numpy.typing import ArrayLike
 
 # Argument checks. The same short block sits in each core module (road, fullcar, modal,
-# integration, comfort), so that each one can be copied alone; keep the copies alike.
+# integration, comfort) and in quartercar, so that each one can be copied alone; keep the
+# copies alike.
 
 
 def _real(name, value, low=-math.inf, high=math.inf, above=False, unit=""):

@@ -61,6 +61,63 @@ ISO_8608_CLASSES = {
 }
 """Degree of roughness Gd(n0) in m^3 per class (geometric mean, ISO 8608 Table 1)."""
 
+PARAMETER_RANGES = {"mass": 1e6, "stiffness": 1e9, "damping": 1e7}
+"""Largest accepted value of each kind of :class:`QuarterCarParameters` field, by name ending,
+in kg, N/m and N s/m (each must also be > 0): wide, but physical, as
+:data:`bajanb.fullcar.PARAMETER_RANGES`."""
+
+MAX_SPEED = 1000.0
+"""Largest accepted speed in m/s (as :mod:`bajanb.spectral`)."""
+
+
+# Argument checks. The same short block sits in each core module (road, fullcar, modal,
+# integration, comfort) and in quartercar, so that each one can be copied alone; keep the
+# copies alike.
+
+
+def _real(name, value, low=-math.inf, high=math.inf, above=False, unit=""):
+    """`value` as a float, if it is a finite real number (Python or numpy; not a bool, complex
+    or str) with low <= value <= high (low < value if `above`); else TypeError/ValueError."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, (bool, np.bool_)) or not isinstance(
+        value, (int, float, np.integer, np.floating)
+    ):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__} {value!r:.50}")
+    try:
+        value = float(value)
+    except OverflowError:
+        value = math.inf
+    if not (math.isfinite(value) and (value > low if above else value >= low) and value <= high):
+        bounds = [f"{'>' if above else '>='} {low:g}"] if low > -math.inf else []
+        bounds += [f"<= {high:g}"] if high < math.inf else []
+        limits = "".join(f" and {bound}" for bound in bounds) + (f" {unit}" if unit else "")
+        raise ValueError(f"{name} must be finite{limits}, got {value!r}")
+    return value
+
+
+def _array(name, value, shape=None, low=-math.inf, above=False):
+    """`value` as a float ndarray, if it holds real numbers (not bools, complex or str), all
+    finite and >= low (> low if `above`), with `shape` (a str entry is any length: ("T", 4))."""
+    try:
+        array = np.asarray(value)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"{name} must be an array of real numbers ({error})") from None
+    if array.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must hold real numbers, got an array of dtype {array.dtype}")
+    if shape is not None and (
+        array.ndim != len(shape)
+        or any(isinstance(s, int) and s != n for s, n in zip(shape, array.shape, strict=False))
+    ):
+        wanted = "(" + ", ".join(str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
+        raise ValueError(f"{name} must have shape {wanted}, got {array.shape}")
+    array = array.astype(float, copy=False)
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite (it holds NaN or inf)")
+    if np.any(array <= low if above else array < low):
+        raise ValueError(f"{name} must be {'>' if above else '>='} {low:g}, got {array.min()!r}")
+    return array
+
 
 @dataclass(frozen=True)
 class QuarterCarParameters:
@@ -89,11 +146,9 @@ class QuarterCarParameters:
 
     def __post_init__(self):
         for field in fields(self):
-            value = getattr(self, field.name)
-            if isinstance(value, bool) or not isinstance(value, (int, float, np.number)):
-                raise TypeError(f"{field.name} must be a real number, got {type(value).__name__}")
-            if not math.isfinite(value) or value <= 0:
-                raise ValueError(f"{field.name} must be finite and > 0, got {value!r}")
+            high = PARAMETER_RANGES[field.name.rsplit("_", 1)[1]]
+            value = _real(field.name, getattr(self, field.name), 0.0, high, above=True)
+            object.__setattr__(self, field.name, value)
 
     @property
     def body_frequency(self):
@@ -217,14 +272,13 @@ def roughness_coefficient(road_class):
                 f"got {road_class!r}"
             )
         return ISO_8608_CLASSES[key]
-    if isinstance(road_class, bool) or not isinstance(road_class, (int, float, np.floating)):
+    if isinstance(road_class, (bool, np.bool_)) or not isinstance(
+        road_class, (int, float, np.integer, np.floating)
+    ):
         raise TypeError(
             f"road_class must be a class letter or Gd(n0) in m^3, got {type(road_class).__name__}"
         )
-    value = float(road_class)
-    if not math.isfinite(value) or value <= 0:
-        raise ValueError(f"road_class as Gd(n0) must be finite and > 0 m^3, got {road_class!r}")
-    return value
+    return _real("road_class as Gd(n0)", road_class, 0.0, 1.0, above=True, unit="m^3")
 
 
 def road_velocity_psd(road_class, speed):
@@ -251,11 +305,8 @@ def road_velocity_psd(road_class, speed):
     True
     """
     gd0 = roughness_coefficient(road_class)
-    if isinstance(speed, bool) or not isinstance(speed, (int, float, np.number)):
-        raise TypeError(f"speed must be a real number in m/s, got {type(speed).__name__}")
-    if not math.isfinite(speed) or speed <= 0:
-        raise ValueError(f"speed must be finite and > 0 m/s, got {speed!r}")
-    return (2 * math.pi * REFERENCE_SPATIAL_FREQUENCY) ** 2 * gd0 * float(speed)
+    speed = _real("speed", speed, 0.0, MAX_SPEED, above=True, unit="m/s")
+    return (2 * math.pi * REFERENCE_SPATIAL_FREQUENCY) ** 2 * gd0 * speed
 
 
 def transmissibility(f, params=BAJA_FRONT):
@@ -288,9 +339,9 @@ def transmissibility(f, params=BAJA_FRONT):
     ([1.0, 1.0], True)
     """
     _check_params(params)
-    f = np.atleast_1d(np.asarray(f, dtype=float))
-    if f.ndim != 1 or not np.all(np.isfinite(f)) or np.any(f < 0):
-        raise ValueError("f must be a 1-D array of finite frequencies >= 0 Hz")
+    f = np.atleast_1d(_array("f", f, low=0.0))
+    if f.ndim != 1:
+        raise ValueError(f"f must be a 1-D array of frequencies >= 0 Hz, got shape {f.shape}")
     p = params
     omega = 2 * np.pi * f
     link = p.suspension_stiffness + 1j * omega * p.suspension_damping

@@ -67,7 +67,8 @@ MAX_SAMPLES = 50_000_000
 
 
 # Argument checks. The same short block sits in each core module (road, fullcar, modal,
-# integration, comfort), so that each one can be copied alone; keep the copies alike.
+# integration, comfort) and in quartercar, so that each one can be copied alone; keep the
+# copies alike.
 
 
 def _real(name, value, low=-math.inf, high=math.inf, above=False, unit=""):

@@ -378,7 +378,9 @@ def test_messages_name_the_argument(call, match):
 # --- each core module still copies alone -----------------------------------------------------
 
 
-@pytest.mark.parametrize("module", ["road", "fullcar", "modal", "integration", "comfort"])
+@pytest.mark.parametrize(
+    "module", ["road", "fullcar", "modal", "integration", "comfort", "quartercar"]
+)
 def test_each_core_module_works_copied_alone(module, tmp_path):
     """numpy and scipy only, no relative imports: the module runs from an empty folder, and its
     own checks refuse a bool."""
@@ -405,10 +407,11 @@ def test_each_core_module_works_copied_alone(module, tmp_path):
 def test_the_copies_of_the_checks_are_alike():
     import inspect
 
-    from bajanb import comfort, fullcar, integration, modal, road
+    from bajanb import comfort, fullcar, integration, modal, quartercar, road
 
     for helper in ("_real", "_array"):
-        sources = {inspect.getsource(getattr(m, helper)) for m in (road, fullcar, modal, comfort)}
+        modules = (road, fullcar, modal, comfort, quartercar)
+        sources = {inspect.getsource(getattr(m, helper)) for m in modules}
         sources.add(inspect.getsource(getattr(integration, helper)))
         assert len(sources) == 1, f"the copies of {helper} differ"
     for helper in ("check_symmetric", "check_definite"):
