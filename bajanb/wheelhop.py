@@ -49,13 +49,13 @@ twenty seconds (notebook 10).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
 
 from .modal import check_definite, check_symmetric
+from .road import _array, _real
 from .shocks import Damper, ShockLinks, Spring
 
 
@@ -66,11 +66,14 @@ class BumpStops:
     Attributes
     ----------
     compression : float
-        Suspension compression at which the stop engages, m (> 0).
+        Suspension compression at which the stop engages, m (> 0, at most 10).
     extension : float
-        Suspension extension at which the droop stop engages, m (> 0).
+        Suspension extension at which the droop stop engages, m (> 0, at most 10).
     stiffness : float
-        Stop stiffness, N/m (>= 0).
+        Stop stiffness, N/m (>= 0, at most 1e12).
+
+    Python and numpy real numbers are accepted (stored as float); bools, complex
+    values and strings are refused with a TypeError.
     """
 
     compression: float = 0.10
@@ -79,11 +82,10 @@ class BumpStops:
 
     def __post_init__(self):
         for name in ("compression", "extension"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise ValueError(f"{name} must be finite and > 0 m, got {value!r}")
-        if not (math.isfinite(self.stiffness) and self.stiffness >= 0):
-            raise ValueError(f"stiffness must be finite and >= 0 N/m, got {self.stiffness!r}")
+            value = _real(name, getattr(self, name), 0.0, 10.0, above=True, unit="m")
+            object.__setattr__(self, name, value)
+        stiffness = _real("stiffness", self.stiffness, 0.0, 1e12, unit="N/m")
+        object.__setattr__(self, "stiffness", stiffness)
 
 
 class ConvergenceError(RuntimeError):
@@ -245,33 +247,43 @@ def newmark_contact(
     C = check_symmetric("C", C, n)
     K = check_symmetric("K", K, n)
     check_definite("M", M)
-    if not (math.isfinite(dt) and dt > 0):
-        raise ValueError(f"dt must be finite and > 0 s, got {dt!r}")
-    if not (beta > 0 and gamma >= 0.5):
-        raise ValueError("beta must be > 0 and gamma >= 1/2")
-    tire_dof = np.asarray(tire_dof, dtype=int)
-    kt = np.asarray(tire_stiffness, dtype=float)
-    ct = np.asarray(tire_damping, dtype=float)
-    preload = np.asarray(static_load, dtype=float)
-    z, z_rate = np.asarray(z, dtype=float), np.asarray(z_rate, dtype=float)
+    dt = _real("dt", dt, 0.0, 1e6, above=True, unit="s")
+    beta = _real("beta", beta, 0.0, 1e3, above=True)
+    gamma = _real("gamma (>= 1/2: no numerical growth)", gamma, 0.5, 1e3)
+    with np.errstate(all="ignore"):
+        effective = M / (beta * np.float64(dt) ** 2)
+    if not np.all(np.isfinite(effective)):
+        raise ValueError(
+            f"dt = {dt!r} s is too small for beta = {beta!r}: M / (beta dt^2) overflows"
+        )
+    # a relative tolerance above 1 accepts anything; one below rounding raises ConvergenceError
+    tolerance = _real("tolerance", tolerance, 0.0, 1.0)
+    max_iterations = _count("max_iterations", max_iterations)
+    tire_dof = _dofs("tire_dof", tire_dof, n)
     w = tire_dof.size
-    if kt.shape != (w,) or ct.shape != (w,) or preload.shape != (w,):
-        raise ValueError(f"tire_stiffness, tire_damping and static_load must have shape ({w},)")
-    if z.ndim != 2 or z.shape[1] != w or z_rate.shape != z.shape:
-        raise ValueError(f"z and z_rate must have shape (T, {w})")
-    if not (np.all(np.isfinite(z)) and np.all(np.isfinite(z_rate))):
-        raise ValueError("z and z_rate must be finite")
-    rows = np.zeros((0, n)) if stop_rows is None or stops is None else np.asarray(stop_rows, float)
-    external = np.zeros(n) if external_load is None else np.asarray(external_load, dtype=float)
-    if external.shape != (n,) or not np.all(np.isfinite(external)):
-        raise ValueError(f"external_load must be finite with shape ({n},)")
+    kt = _array("tire_stiffness", tire_stiffness, shape=(w,), low=0.0)
+    ct = _array("tire_damping", tire_damping, shape=(w,), low=0.0)
+    preload = _array("static_load", static_load, shape=(w,))
+    z = _array("z", z, shape=("T", w))
+    z_rate = _array("z_rate", z_rate, shape=(z.shape[0], w))
+    if z.shape[0] < 1:
+        raise ValueError(f"z must have shape (T, {w}) with T >= 1, got {z.shape}")
+    rows = np.zeros((0, n))
+    if stop_rows is not None and stops is not None:
+        rows = _array("stop_rows", stop_rows, shape=("s", n))
+    if stops is not None and not isinstance(stops, BumpStops):
+        raise TypeError(f"stops must be a BumpStops or None, got {type(stops).__name__}")
+    external = np.zeros(n) if external_load is None else _array("external_load", external_load)
+    if external.shape != (n,):
+        raise ValueError(f"external_load must have shape ({n},), got {external.shape}")
     if shocks is not None:
         shocks = _check_shocks(shocks, n)
     reference = 0.0
     if stop_reference is not None:
-        reference = np.asarray(stop_reference, dtype=float)
-        if reference.shape != (rows.shape[0],) or not np.all(np.isfinite(reference)):
-            raise ValueError(f"stop_reference must be finite with shape ({rows.shape[0]},)")
+        reference = _array("stop_reference", stop_reference, shape=(rows.shape[0],))
+    initial = []
+    for name, value in (("u0", u0), ("v0", v0)):
+        initial.append(np.zeros(n) if value is None else _array(name, value, shape=(n,)))
     problem = _Problem(
         M=M,
         C=C,
@@ -299,21 +311,47 @@ def newmark_contact(
     steps = z.shape[0]
     state = np.zeros((steps, 3 * n))  # rows (u, v, a); the results are views into it
     force = np.zeros((steps, w))
-    for name, value, part in (("u0", u0, 0), ("v0", v0, 1)):
-        value = np.zeros(n) if value is None else np.asarray(value, dtype=float)
-        if value.shape != (n,) or not np.all(np.isfinite(value)):
-            raise ValueError(f"{name} must be finite with shape ({n},), got shape {value.shape}")
-        state[0, part * n : (part + 1) * n] = value
+    state[0, :n], state[0, n : 2 * n] = initial
     u0, v0 = state[0, :n], state[0, n : 2 * n]
-    force[0], contact, load, stop_state = _forces(problem, 0, u0, v0)
-    shock_load, regime = _shock_forces(problem, u0, v0)
-    load = load + shock_load + problem.external
-    state[0, 2 * n :] = np.linalg.solve(M, load - C @ v0 - K @ u0)  # equilibrium at t = 0
-    if method == "textbook":
-        _newton(problem, state, force, 0, contact, stop_state)
-    else:
-        _event_driven(problem, state, force, contact, stop_state, regime)
+    with np.errstate(all="ignore"):
+        force[0], contact, load, stop_state = _forces(problem, 0, u0, v0)
+        shock_load, regime = _shock_forces(problem, u0, v0)
+        load = load + shock_load + problem.external
+        try:
+            state[0, 2 * n :] = np.linalg.solve(M, load - C @ v0 - K @ u0)  # equilibrium at t = 0
+            if method == "textbook":
+                _newton(problem, state, force, 0, contact, stop_state)
+            else:
+                _event_driven(problem, state, force, contact, stop_state, regime)
+        except np.linalg.LinAlgError:  # a singular tangent, from an overflow on the way
+            state[:] = np.nan  # reported below
+    if not (np.all(np.isfinite(state)) and np.all(np.isfinite(force))):
+        raise ValueError(
+            "the response overflows to inf or NaN: z, z_rate, u0, v0, external_load or the "
+            "tire_stiffness too large, or dt too small or too large for M, C and K"
+        )
     return state[:, :n], state[:, n : 2 * n], state[:, 2 * n :], force
+
+
+def _count(name, value, low=1):
+    """`value` as an int, if it is a whole number (Python or numpy, not a bool) >= low."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise TypeError(f"{name} must be a whole number >= {low}, got {type(value).__name__}")
+    if value < low:
+        raise ValueError(f"{name} must be a whole number >= {low}, got {value!r}")
+    return int(value)
+
+
+def _dofs(name, value, n):
+    """Indices of DoF: a 1-D array of whole numbers in [0, n)."""
+    dofs = np.atleast_1d(np.asarray(value) if not isinstance(value, str) else np.array([value]))
+    if dofs.dtype.kind not in "iu":
+        raise TypeError(f"{name} must hold whole numbers (DoF indices), got dtype {dofs.dtype}")
+    if dofs.ndim != 1 or np.any(dofs < 0) or np.any(dofs >= n):
+        raise ValueError(
+            f"{name} must be a 1-D sequence of DoF indices in [0, {n}), got {value!r:.60}"
+        )
+    return dofs.astype(int)
 
 
 def _constants(dt, beta, gamma):

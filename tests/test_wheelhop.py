@@ -239,7 +239,7 @@ def test_bad_input():
         simulate("C", tire_contact="unilateral", bump_stops=0.1)
     with pytest.raises(ValueError, match="compression"):
         BumpStops(compression=0.0)
-    with pytest.raises(ValueError, match="z and z_rate"):
+    with pytest.raises(ValueError, match=r"z must have shape \(T, 1\), got \(5, 2\)"):
         newmark_contact(
             np.eye(1),
             np.zeros((1, 1)),
