@@ -39,6 +39,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .road import MAX_SAMPLES, _array, _real
+
 SIDES = ("both", "right", "left")
 """Where an obstacle lies: across both tracks, or under the right or left track only."""
 
@@ -49,14 +51,13 @@ CONTACT_LENGTH = 0.2
 """Default tire contact patch length for enveloping, m (Table 2's tire, module docstring)."""
 
 
+MAX_LENGTH = 1e7
+"""Longest obstacle dimension or position accepted, m (as a section's length)."""
+
+
 def _length(owner, name, value, allow_zero=False):
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"{owner}: {name} must be a number in m, got {type(value).__name__}")
-    value = float(value)
-    if not math.isfinite(value) or value < 0 or (value == 0 and not allow_zero):
-        bound = ">= 0" if allow_zero else "> 0"
-        raise ValueError(f"{owner}: {name} must be finite and {bound} m, got {value!r}")
-    return value
+    """`value` in m as a float: a real number (not a bool), 0 (if allowed) < value <= 1e7."""
+    return _real(f"{owner}: {name}", value, 0.0, MAX_LENGTH, above=not allow_zero, unit="m")
 
 
 def _placement(obstacle):
@@ -327,12 +328,11 @@ def envelope(height, dx, contact_length=CONTACT_LENGTH, method="moving_average")
     """
     if method not in ENVELOPING:
         raise ValueError(f"method must be one of {ENVELOPING}, got {method!r}")
-    height = np.asarray(height, dtype=float)
-    if height.ndim != 1:
-        raise ValueError(f"height must be 1-D, got shape {height.shape}")
-    if not (isinstance(dx, (int, float)) and math.isfinite(dx) and dx > 0):
-        raise ValueError(f"dx must be finite and > 0 m, got {dx!r}")
+    height = _array("height", height, shape=("X",))
+    dx = _real("dx", dx, 0.0, above=True, unit="m")
     contact_length = _length("envelope", "contact_length", contact_length)
+    if contact_length / (2 * dx) > MAX_SAMPLES:
+        raise ValueError(f"contact_length / dx = {contact_length / dx:.3g} steps is too many")
     if method is None:
         return height.copy()
     half = max(int(round(contact_length / (2 * dx))), 1)  # half the patch, in steps
@@ -368,6 +368,7 @@ def check_obstacles(obstacles, section_length, owner="section"):
             f"{owner}: obstacles must be a tuple of obstacles, got {type(obstacles).__name__}"
         )
     obstacles = tuple(obstacles)
+    section_length = _real("section_length", section_length, 0.0, unit="m")
     for i, obstacle in enumerate(obstacles):
         if not isinstance(obstacle, OBSTACLE_TYPES):
             names = ", ".join(t.__name__ for t in OBSTACLE_TYPES)
@@ -432,11 +433,23 @@ def obstacle_heights(
     >>> float(h[0].max()), round(float((start + np.argmax(h[0])) * 0.01), 6)
     (0.1, 2.5)
     """
+    if not isinstance(obstacles, (tuple, list)) or not all(
+        isinstance(o, OBSTACLE_TYPES) for o in obstacles
+    ):
+        raise TypeError(f"obstacles must be a tuple of obstacles, got {obstacles!r:.60}")
+    dx = _real("dx", dx, 0.0, above=True, unit="m")
+    offset = _real("offset", offset, -MAX_LENGTH, MAX_LENGTH, unit="m")
+    contact_length = _length("obstacle_heights", "contact_length", contact_length)
     if not obstacles:
         return 0, np.zeros((2, 0)), np.zeros((2, 0))
     margin = contact_length + 2 * dx
     first = offset + min(o.position for o in obstacles) - margin
     last = offset + max(o.position + o.extent for o in obstacles) + margin
+    if (last - first) / dx > MAX_SAMPLES:
+        raise ValueError(
+            f"the obstacles span {(last - first) / dx:.3g} samples of dx = {dx!r} m: "
+            f"at most {MAX_SAMPLES:.0e} (a larger dx)"
+        )
     start, stop = math.floor(first / dx), math.ceil(last / dx) + 1
     s = np.arange(start, stop) * dx - offset
     raw = np.zeros((2, s.size))
