@@ -27,13 +27,13 @@ from __future__ import annotations
 
 import csv
 import io
-import math
 import os
 from typing import NamedTuple
 
 import numpy as np
 
 from .fullcar import GRAVITY, spring_damper_links, static_wheel_loads, structure_matrices
+from .road import _array, _real
 
 VELOCITY_UNITS = {"m/s": 1.0, "mm/s": 1e-3, "in/s": 0.0254}
 """Shaft velocity units a shock-dyno CSV may use, in m/s."""
@@ -42,29 +42,28 @@ FORCE_UNITS = {"N": 1.0, "kN": 1e3, "lbf": 4.4482216152605, "kgf": 9.80665}
 """Force units a shock-dyno CSV may use, in N."""
 
 
+MAX_TABLE_X, MAX_TABLE_FORCE = 1e3, 1e10
+"""Largest |velocity| (m/s) or |travel| (m), and |force| (N), a table may hold."""
+
+
 def _table(owner, x_name, x, f_name, f):
-    x = np.asarray(x, dtype=float)
-    f = np.asarray(f, dtype=float)
-    if x.ndim != 1 or f.shape != x.shape or x.size < 2:
+    x = _array(f"{owner}: {x_name}", x, shape=("m",))
+    f = _array(f"{owner}: {f_name}", f, shape=("m",))
+    if f.shape != x.shape or x.size < 2:
         raise ValueError(
             f"{owner}: {x_name} and {f_name} must be 1-D of one length >= 2, "
             f"got shapes {x.shape} and {f.shape}"
         )
-    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(f))):
-        raise ValueError(f"{owner}: {x_name} and {f_name} must be finite")
+    for name, values, high in ((x_name, x, MAX_TABLE_X), (f_name, f, MAX_TABLE_FORCE)):
+        if np.abs(values).max() > high:
+            raise ValueError(f"{owner}: {name} must lie within +-{high:g}, got {values.tolist()}")
     if np.any(np.diff(x) <= 0):
         raise ValueError(f"{owner}: {x_name} must be strictly increasing (a monotonic table)")
     return x, f
 
 
 def _ratio(owner, motion_ratio):
-    if isinstance(motion_ratio, bool) or not isinstance(motion_ratio, (int, float, np.floating)):
-        kind = type(motion_ratio).__name__
-        raise TypeError(f"{owner}: motion_ratio must be a number, got {kind}")
-    motion_ratio = float(motion_ratio)
-    if not (math.isfinite(motion_ratio) and motion_ratio > 0):
-        raise ValueError(f"{owner}: motion_ratio must be finite and > 0, got {motion_ratio!r}")
-    return motion_ratio
+    return _real(f"{owner}: motion_ratio", motion_ratio, 0.0, 10.0, above=True)
 
 
 class _PiecewiseLinear:
@@ -134,9 +133,7 @@ class Damper(_PiecewiseLinear):
     @classmethod
     def linear(cls, damping, motion_ratio=1.0):
         """A linear damper F = c w, c = `damping` in N s/m (at the shock)."""
-        damping = float(damping)
-        if not (math.isfinite(damping) and damping >= 0):
-            raise ValueError(f"damping must be finite and >= 0 N s/m, got {damping!r}")
+        damping = _real("damping", damping, 0.0, 1e7, unit="N s/m")
         return cls([-1.0, 0.0, 1.0], [-damping, 0.0, damping], motion_ratio)
 
     @classmethod
@@ -178,15 +175,11 @@ class Damper(_PiecewiseLinear):
         rates = {"bump": bump, "rebound": rebound}
         rates["high_speed_bump"] = bump if high_speed_bump is None else high_speed_bump
         rates["high_speed_rebound"] = rebound if high_speed_rebound is None else high_speed_rebound
-        for name, value in rates.items():
-            if isinstance(value, bool) or not isinstance(value, (int, float, np.floating)):
-                raise TypeError(f"{name} must be a number in N s/m, got {type(value).__name__}")
-            if not (math.isfinite(value) and value >= 0):
-                raise ValueError(f"{name} must be finite and >= 0 N s/m, got {value!r}")
+        rates = {name: _real(name, v, 0.0, 1e7, unit="N s/m") for name, v in rates.items()}
+        bump, rebound = rates["bump"], rates["rebound"]
         if knee is None:
             return cls([-1.0, 0.0, 1.0], [-rebound, 0.0, bump], motion_ratio)
-        if not (isinstance(knee, (int, float)) and math.isfinite(knee) and knee > 0):
-            raise ValueError(f"knee must be finite and > 0 m/s, got {knee!r}")
+        knee = _real("knee", knee, 0.0, 100.0, above=True, unit="m/s")
         v = [-2 * knee, -knee, 0.0, knee, 2 * knee]
         f = [
             -rebound * knee - rates["high_speed_rebound"] * knee,
@@ -226,6 +219,8 @@ class Damper(_PiecewiseLinear):
             raise ValueError(f"force_unit must be one of {tuple(FORCE_UNITS)}")
         if isinstance(source, str) and "\n" in source:
             text = source
+        elif not isinstance(source, (str, os.PathLike)):
+            raise TypeError(f"source must be a path or CSV text, got {type(source).__name__}")
         else:
             with open(os.fspath(source), newline="") as handle:
                 text = handle.read()
@@ -260,8 +255,7 @@ class Damper(_PiecewiseLinear):
 
     def bump_rebound_ratio(self, speed):
         """|F(-speed)| / F(speed): rebound over bump force at one shaft speed (m/s, > 0)."""
-        if not (isinstance(speed, (int, float)) and math.isfinite(speed) and speed > 0):
-            raise ValueError(f"speed must be finite and > 0 m/s, got {speed!r}")
+        speed = _real("speed", speed, 0.0, above=True, unit="m/s")
         bump = float(self.force(speed))
         if bump == 0:
             raise ValueError(f"the damper has no bump force at speed={speed} m/s: no ratio")
@@ -309,9 +303,7 @@ class Spring(_PiecewiseLinear):
     @classmethod
     def linear(cls, stiffness, motion_ratio=1.0):
         """A linear spring F = k x, k = `stiffness` in N/m (at the spring), > 0."""
-        stiffness = float(stiffness)
-        if not (math.isfinite(stiffness) and stiffness > 0):
-            raise ValueError(f"stiffness must be finite and > 0 N/m, got {stiffness!r}")
+        stiffness = _real("stiffness", stiffness, 0.0, 1e9, above=True, unit="N/m")
         return cls([0.0, 1.0], [0.0, stiffness], motion_ratio)
 
     @property
@@ -334,7 +326,7 @@ class Spring(_PiecewiseLinear):
 
     def travel_at(self, force):
         """Travel in m at which the spring carries `force` (N): the inverse table."""
-        force = np.asarray(force, dtype=float)
+        force = _array("force", force)
         i = np.clip(np.searchsorted(self.y, force, side="right") - 1, 0, self.y.size - 2)
         return (force - self.intercepts[i]) / self.slopes[i]
 
@@ -436,6 +428,8 @@ def car_shock_links(params, dampers=None, springs=None, at_static=True, gravity=
     >>> bool(np.allclose(links.spring_travel, travel))
     True
     """
+    if not isinstance(at_static, (bool, np.bool_)):
+        raise TypeError(f"at_static must be a bool, got {type(at_static).__name__}")
     rows, stiffness, damping = spring_damper_links(params)
     rows, stiffness, damping = rows[1:], stiffness[1:], damping[1:]
     dampers = axle_pair(dampers, Damper, "dampers")
