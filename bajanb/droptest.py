@@ -41,8 +41,12 @@ from .fullcar import (
 )
 from .fullcar import tire_damping as _tire_damping
 from .fullcar import tire_stiffness as _tire_stiffness
+from .road import _real
 from .shocks import car_shock_links, contact_structure
 from .wheelhop import BumpStops, newmark_contact
+
+MAX_STEPS = 10_000_000
+"""Most time steps a drop test may take (its state then takes 2 GB)."""
 
 TRANSLATIONS = np.array([0, 1, 4, 5, 6, 7])
 """The vertical-translation DoF (seat, body, four wheels); pitch and roll are 2 and 3."""
@@ -229,17 +233,14 @@ def drop_test(
     """
     if not isinstance(params, FullCarParameters):
         raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
-    for name, value in (("height", height), ("duration", duration), ("dt", dt)):
-        if isinstance(value, bool) or not isinstance(value, (int, float, np.floating)):
-            raise TypeError(f"{name} must be a number, got {type(value).__name__}")
-        if not math.isfinite(value):
-            raise ValueError(f"{name} must be finite, got {value!r}")
-    if height < 0:
-        raise ValueError(f"height must be >= 0 m (the tires' gap above the ground), got {height!r}")
-    if dt <= 0 or duration <= 0:
-        raise ValueError(f"dt and duration must be > 0 s, got dt={dt!r}, duration={duration!r}")
-    if not (math.isfinite(gravity) and gravity > 0):
-        raise ValueError(f"gravity must be finite and > 0 m/s^2, got {gravity!r}")
+    height = _real("height (the tires' gap above the ground)", height, 0.0, 100.0, unit="m")
+    duration = _real("duration", duration, 0.0, above=True, unit="s")
+    dt = _real("dt", dt, 0.0, above=True, unit="s")
+    gravity = _real("gravity", gravity, 0.0, 100.0, above=True, unit="m/s^2")
+    if duration / dt > MAX_STEPS:
+        raise ValueError(
+            f"duration/dt = {duration / dt:.3g} steps is too many: at most {MAX_STEPS:.0e}"
+        )
     if bump_stops is not None and not isinstance(bump_stops, BumpStops):
         raise TypeError(f"bump_stops must be a BumpStops or None, got {type(bump_stops).__name__}")
     fall = math.sqrt(2 * height / gravity)
@@ -337,7 +338,7 @@ def bottom_out_height(
     tolerance : float, optional
         Width of the final bracket in m.
     dt : float, optional
-        Time step of the drops in s.
+        Time step of the drops in s, at most 0.01.
     gravity : float, optional
 
     Returns
@@ -357,10 +358,11 @@ def bottom_out_height(
     >>> bool(peak.max() > 0.10)
     True
     """
-    if not (isinstance(travel, (int, float)) and math.isfinite(travel) and travel > 0):
-        raise ValueError(f"travel must be finite and > 0 m, got {travel!r}")
-    if not (isinstance(highest, (int, float)) and math.isfinite(highest) and highest > 0):
-        raise ValueError(f"highest must be finite and > 0 m, got {highest!r}")
+    travel = _real("travel", travel, 0.0, 10.0, above=True, unit="m")
+    highest = _real("highest", highest, 0.0, 100.0, above=True, unit="m")
+    tolerance = _real("tolerance", tolerance, 1e-6 * highest, highest, above=True, unit="m")
+    gravity = _real("gravity", gravity, 0.0, 100.0, above=True, unit="m/s^2")
+    dt = _real("dt (a step within the 0.5 s of each drop's landing)", dt, 0.0, 0.01, above=True)
 
     def peak(height):
         duration = 0.5 + math.sqrt(2 * height / gravity)
