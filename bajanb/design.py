@@ -29,8 +29,28 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.optimize
 
-from .fullcar import BAJA, GRAVITY, matrices, static_wheel_loads, suspension_travel
+from .fullcar import (
+    BAJA,
+    GRAVITY,
+    FullCarParameters,
+    matrices,
+    static_wheel_loads,
+    suspension_travel,
+)
+from .road import _array, _real
 from .spectral import spectral_response
+
+MAX_SCALE = 1e3
+"""Largest scale factor accepted on a stiffness or damping (dimensionless); the scaled car
+must also keep within :data:`bajanb.fullcar.PARAMETER_RANGES`."""
+
+MAX_GRID = 10_000
+"""Most cars a :func:`sweep` grid may hold."""
+
+
+def _check_params(params):
+    if not isinstance(params, FullCarParameters):
+        raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
 
 
 def scale_suspension(
@@ -73,17 +93,20 @@ def scale_suspension(
         rear_damping=rear_damping,
         seat_stiffness=seat_stiffness,
     )
-    for name, value in scales.items():
-        if not np.isfinite(value) or value <= 0:
-            raise ValueError(f"{name} must be finite and > 0, got {value!r}")
-    return dataclasses.replace(
-        params,
-        front_suspension_stiffness=params.front_suspension_stiffness * front_stiffness,
-        rear_suspension_stiffness=params.rear_suspension_stiffness * rear_stiffness,
-        front_suspension_damping=params.front_suspension_damping * front_damping,
-        rear_suspension_damping=params.rear_suspension_damping * rear_damping,
-        seat_stiffness=params.seat_stiffness * seat_stiffness,
-    )
+    _check_params(params)
+    scales = {name: _real(name, v, 0.0, MAX_SCALE, above=True) for name, v in scales.items()}
+    try:
+        return dataclasses.replace(
+            params,
+            front_suspension_stiffness=params.front_suspension_stiffness
+            * scales["front_stiffness"],
+            rear_suspension_stiffness=params.rear_suspension_stiffness * scales["rear_stiffness"],
+            front_suspension_damping=params.front_suspension_damping * scales["front_damping"],
+            rear_suspension_damping=params.rear_suspension_damping * scales["rear_damping"],
+            seat_stiffness=params.seat_stiffness * scales["seat_stiffness"],
+        )
+    except ValueError as error:
+        raise ValueError(f"params scaled by {scales} leaves the accepted ranges: {error}") from None
 
 
 @dataclass(frozen=True)
@@ -158,6 +181,13 @@ def sweep(road_class, speed, stiffness_scales, damping_scales, params=BAJA, axle
     """
     if axle not in ("both", "front", "rear"):
         raise ValueError(f"axle must be 'both', 'front' or 'rear', got {axle!r}")
+    stiffness_scales = _array("stiffness_scales", stiffness_scales, shape=("K",), low=0.0)
+    damping_scales = _array("damping_scales", damping_scales, shape=("C",), low=0.0)
+    if stiffness_scales.size * damping_scales.size > MAX_GRID:
+        raise ValueError(
+            f"stiffness_scales and damping_scales make {stiffness_scales.size} x "
+            f"{damping_scales.size} cars: at most {MAX_GRID}"
+        )
     names = ("seat_weighted_rms", "suspension_travel_rms", "tire_load_ratio")
     out = {name: np.empty((len(stiffness_scales), len(damping_scales))) for name in names}
     for i, k in enumerate(stiffness_scales):
@@ -197,10 +227,9 @@ class DesignLimits:
     sigmas: float = 3.0
 
     def __post_init__(self):
-        for name in ("static_sag", "travel", "sigmas"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and np.isfinite(value) and value > 0):
-                raise ValueError(f"{name} must be finite and > 0, got {value!r}")
+        for name, high in (("static_sag", 10.0), ("travel", 10.0), ("sigmas", 100.0)):
+            value = _real(name, getattr(self, name), 0.0, high, above=True)
+            object.__setattr__(self, name, value)
 
 
 LIMITS = DesignLimits()
@@ -236,11 +265,16 @@ def static_sag(params=BAJA, gravity=GRAVITY):
     >>> bool(np.isclose(sag[0], hand, rtol=1e-12)), round(1000 * float(sag[0]), 1)
     (True, 37.6)
     """
+    static_wheel_loads(params, gravity)  # checks params and gravity: a car that can stand
     M, _, K = matrices(params)
     weights = np.zeros(8)
     weights[[0, 1, 4, 5, 6, 7]] = -np.diag(M)[[0, 1, 4, 5, 6, 7]] * gravity
-    rest = np.linalg.solve(K, weights)
-    return -suspension_travel(params, rest[None, :])[0]
+    with np.errstate(all="ignore"):
+        rest = np.linalg.solve(K, weights)
+        sag = -suspension_travel(params, rest[None, :])[0] if np.all(np.isfinite(rest)) else rest
+    if not np.all(np.isfinite(sag)):
+        raise ValueError("params: the static sag is not finite (K is numerically singular)")
+    return sag
 
 
 def travel_at_sigmas(road_class, speed, params=BAJA, sigmas=3.0):
@@ -267,6 +301,7 @@ def travel_at_sigmas(road_class, speed, params=BAJA, sigmas=3.0):
     >>> bool(np.allclose(travel_at_sigmas("D", 10.0), 3 * r.suspension_travel_rms))
     True
     """
+    sigmas = _real("sigmas", sigmas, 0.0, 100.0)
     return sigmas * spectral_response(road_class, speed, params).suspension_travel_rms
 
 
@@ -300,6 +335,7 @@ def tire_load_at_sigmas(road_class, speed, params=BAJA, sigmas=3.0):
     >>> bool(np.all((ratio < 1) == (p < 0.00135)))
     True
     """
+    sigmas = _real("sigmas", sigmas, 0.0, 100.0)
     sigma = spectral_response(road_class, speed, params).tire_load_rms
     return sigmas * sigma / static_wheel_loads(params)
 
@@ -345,10 +381,22 @@ def margins_from_metrics(metrics, sag, limits=LIMITS):
     Margins
         Fields are floats or ndarrays of the metrics' shape.
     """
+    if not isinstance(metrics, (RideMetrics, dict)):
+        raise TypeError(f"metrics must be a RideMetrics or a dict, got {type(metrics).__name__}")
+    if not isinstance(limits, DesignLimits):
+        raise TypeError(f"limits must be a DesignLimits, got {type(limits).__name__}")
     get = metrics.get if isinstance(metrics, dict) else lambda name: getattr(metrics, name)
-    travel = np.asarray(get("suspension_travel_rms"))
-    ratio = np.asarray(get("tire_load_ratio"))
-    sag = np.broadcast_to(np.asarray(sag, dtype=float), travel.shape)
+    travel = _array("metrics' suspension_travel_rms", get("suspension_travel_rms"), low=0.0)
+    ratio = _array("metrics' tire_load_ratio", get("tire_load_ratio"), low=0.0)
+    sag = _array("sag", sag, low=0.0)
+    if sag.size and sag.max() > 10.0:
+        raise ValueError(f"sag must be <= 10 m (a static compression), got {sag.max()!r}")
+    if max(travel.max(initial=0.0), ratio.max(initial=0.0)) > 1e6:
+        raise ValueError("metrics must hold r.m.s. travel (m) and load ratios up to 1e6")
+    try:
+        sag = np.broadcast_to(sag, travel.shape)
+    except ValueError:
+        raise ValueError(f"sag of shape {sag.shape} does not broadcast to {travel.shape}") from None
 
     def out(value):
         return float(value) if np.ndim(value) == 0 else value
@@ -452,11 +500,14 @@ def constrained_optimum(
     >>> bool(best.margins.feasible), bool(best.metrics.seat_weighted_rms < 1.36)
     (True, True)
     """
-    low, high = bounds
-    if not (0 < low < high and np.isfinite(high)):
+    low, high = _array("bounds", bounds, shape=(2,), low=0.0, above=True)
+    if not low < high:
         raise ValueError(f"bounds must be 0 < low < high, got {bounds!r}")
+    start = _array("start", start, shape=(2,))
     if not all(low <= value <= high for value in start):
         raise ValueError(f"start must lie within bounds {bounds!r}, got {start!r}")
+    if not isinstance(limits, DesignLimits):
+        raise TypeError(f"limits must be a DesignLimits, got {type(limits).__name__}")
     cache = {}
 
     def evaluate(x):
