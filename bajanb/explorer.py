@@ -31,11 +31,11 @@ import numpy as np
 import scipy.signal
 
 from .comfort import weighting_response
-from .design import scale_suspension
+from .design import MAX_SCALE, scale_suspension
 from .fullcar import BAJA, DOF_NAMES, FullCarParameters, matrices, road_forces
 from .integration import newmark
 from .modal import modal_analysis
-from .road import road_profile, wheel_inputs
+from .road import _array, _real, _seed, road_profile, roughness_coefficient, wheel_inputs
 from .spectral import lift_off_probability
 
 SLIDERS = ("stiffness_scale", "rear_stiffness_scale", "damping_scale", "seat_stiffness_scale")
@@ -152,13 +152,15 @@ def car(
     >>> c.rear_suspension_stiffness == BAJA.rear_suspension_stiffness
     True
     """
-    for name, value in (
-        ("stiffness_scale", stiffness_scale),
-        ("damping_scale", damping_scale),
-        ("rear_stiffness_scale", rear_stiffness_scale),
-    ):
-        if not np.isfinite(value) or value <= 0:
-            raise ValueError(f"{name} must be finite and > 0, got {value!r}")
+    stiffness_scale, damping_scale, rear_stiffness_scale, seat_stiffness_scale = (
+        _real(name, value, 0.0, MAX_SCALE, above=True)
+        for name, value in (
+            ("stiffness_scale", stiffness_scale),
+            ("damping_scale", damping_scale),
+            ("rear_stiffness_scale", rear_stiffness_scale),
+            ("seat_stiffness_scale", seat_stiffness_scale),
+        )
+    )
     return scale_suspension(
         params,
         front_stiffness=stiffness_scale,
@@ -215,7 +217,7 @@ def seat_response(
         Road seed (fixed, so a slider changes one thing at a time).
     settle : float, optional
         Start-up time in s left out of the RMS values and the PSD (the car starts
-        at rest on a road that does not).
+        at rest on a road that does not); at least 16 steps must follow it.
 
     Returns
     -------
@@ -229,11 +231,20 @@ def seat_response(
     >>> round(d.seat_rms / c.seat_rms, 6), round(d.seat_weighted_rms / c.seat_weighted_rms, 6)
     (2.0, 2.0)
     """
-    speed_kmh = float(speed_kmh)
-    if not np.isfinite(speed_kmh) or speed_kmh <= 0:
-        raise ValueError(f"speed_kmh must be finite and > 0, got {speed_kmh!r}")
-    if not 0 <= settle < duration:
-        raise ValueError(f"settle must be in [0, duration), got {settle!r}")
+    # checked before the cache of the road sees them (it needs hashable, equal keys)
+    roughness_coefficient(road_class)
+    speed_kmh = _real("speed_kmh", speed_kmh, 0.0, 3600.0, above=True, unit="km/h")
+    duration = _real("duration", duration, 0.0, above=True, unit="s")
+    dt = _real("dt", dt, 0.0, above=True, unit="s")
+    settle = _real("settle", settle, 0.0, unit="s")
+    if not settle < duration - 16 * dt:
+        raise ValueError(
+            f"settle must be in [0, duration) and leave 16 steps, got settle={settle!r} s, "
+            f"duration={duration!r} s, dt={dt!r} s"
+        )
+    if isinstance(seed, (np.random.SeedSequence, np.random.BitGenerator, np.random.Generator)):
+        raise TypeError("seed must be a whole number or None (the road is cached by seed)")
+    seed = _seed(seed)
     params = car(stiffness_scale, damping_scale, rear_stiffness_scale, seat_stiffness_scale)
     speed = speed_kmh / 3.6
     with _one_blas_thread():
@@ -396,11 +407,14 @@ def minmax_decimate(x, y, bins):
     >>> minmax_decimate(x, y, 2)[1].tolist()  # bins y[0:5] and y[5:10]
     [5.0, -3.0, 0.0, 9.0]
     """
-    x, y = np.asarray(x), np.asarray(y)
+    x, y = _array("x", x), _array("y", y)
     if x.shape != y.shape or x.ndim != 1:
         raise ValueError(f"x and y must be 1-D of one shape, got {x.shape} and {y.shape}")
-    if isinstance(bins, bool) or not isinstance(bins, (int, np.integer)) or bins < 1:
+    if isinstance(bins, (bool, np.bool_)) or not isinstance(bins, (int, np.integer)):
+        raise TypeError(f"bins must be a whole number >= 1, got {type(bins).__name__}")
+    if bins < 1:
         raise ValueError(f"bins must be a whole number >= 1, got {bins!r}")
+    bins = int(bins)
     if x.size <= 2 * bins:
         return x, y
     edges = np.linspace(0, x.size, bins + 1).astype(int)
@@ -426,7 +440,7 @@ def nice_ceiling(value):
     Parameters
     ----------
     value : float
-        A positive number (an axis limit, in its own unit).
+        A positive number up to 1e100 (an axis limit, in its own unit).
 
     Returns
     -------
@@ -438,8 +452,7 @@ def nice_ceiling(value):
     >>> [nice_ceiling(v) for v in (0.7, 1.0, 1.3, 37.0, 81.0)]
     [0.8, 1.0, 1.5, 40.0, 100.0]
     """
-    if not np.isfinite(value) or value <= 0:
-        raise ValueError(f"value must be finite and > 0, got {value!r}")
+    value = _real("value", value, 0.0, 1e100, above=True)
     power = 10.0 ** np.floor(np.log10(value))
     for step in (1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0):
         if step * power >= value * (1 - 1e-12):
@@ -501,10 +514,16 @@ def mode_sensitivity(factor=1.25, params=BAJA):
     >>> bool(np.all(ratio[SLIDERS.index("damping_scale")] == 1.0))
     True
     """
-    if not np.isfinite(factor) or factor <= 0 or factor == 1:
+    factor = _real("factor (not 1)", factor, 0.0, MAX_SCALE, above=True)
+    if factor == 1:
         raise ValueError(f"factor must be finite, > 0 and not 1, got {factor!r}")
     M, _, K = matrices(params)
     base_f, base_shapes = modal_analysis(M, K)
+    if not np.all(base_f > 1e-6 * base_f.max()):
+        raise ValueError(
+            f"params: the car has a mode at {base_f.min():.3g} Hz (a mechanism, nothing "
+            "holding it): its frequency ratios are undefined"
+        )
     ratios = []
     for slider in SLIDERS:
         moved = car(**{slider: factor}, params=params)
