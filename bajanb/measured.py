@@ -66,13 +66,23 @@ from .fullcar import (
 from .road import (
     CLASS_BOUNDS,
     ISO_BAND,
+    MAX_SAMPLES,
     REFERENCE_SPATIAL_FREQUENCY,
+    _array,
+    _real,
+    _seed,
     road_lines,
     roughness_coefficient,
 )
 from .simulation import dof_index, simulate
 from .spectral import receptance, wheel_input_spectrum
 from .wheelhop import ConvergenceError
+
+
+class _NoFit(ConvergenceError, ValueError):
+    """The fit cannot match the inputs (no car in the search range, or too few channels):
+    a ConvergenceError, and a ValueError on the arguments it names."""
+
 
 SCALE_NAMES = ("front_stiffness", "rear_stiffness", "front_damping", "rear_damping")
 """Keys of the suspension scales (factors on k2, k3 / k4, k5 / c2, c3 / c4, c5 of Table 2)."""
@@ -113,6 +123,9 @@ EXAMPLE_SPEED = 10.0
 _EXAMPLE_SCALES = dict(front_stiffness=1.3, rear_stiffness=0.8, front_damping=0.7, rear_damping=1.2)
 # The hidden car of the example log; notebook 13 identifies it, then looks.
 
+MIN_ROUGHNESS = 1e-12
+"""Smallest Gd(n0) in m^3 :func:`identify_suspension` fits on (a millionth of class A's)."""
+
 MAX_NAN_RUN = 10
 """Longest run of missing samples :func:`read_log` interpolates."""
 
@@ -145,18 +158,24 @@ class Log:
     source: str = ""
 
     def __post_init__(self):
-        t = np.asarray(self.t, dtype=float)
-        if t.ndim != 1 or t.size < 2:
+        t = _array("t", self.t, shape=("T",))
+        if t.size < 2:
             raise ValueError(f"t must be 1-D with at least 2 samples, got shape {t.shape}")
-        if not (isinstance(self.fs, (int, float)) and math.isfinite(self.fs) and self.fs > 0):
-            raise ValueError(f"fs must be finite and > 0 Hz, got {self.fs!r}")
+        object.__setattr__(self, "t", t)
+        object.__setattr__(self, "fs", _positive("fs", self.fs, unit="Hz"))
         if not isinstance(self.channels, dict):
             raise TypeError(f"channels must be a dict, got {type(self.channels).__name__}")
+        channels = {}
         for name, values in self.channels.items():
-            if np.shape(values) != t.shape:
+            values = _array(f"channels[{name!r}]", values)
+            if values.shape != t.shape:
                 raise ValueError(
-                    f"channels[{name!r}] must have the shape of t {t.shape}, got {np.shape(values)}"
+                    f"channels[{name!r}] must have the shape of t {t.shape}, got {values.shape}"
                 )
+            channels[name] = values
+        object.__setattr__(self, "channels", channels)
+        if not isinstance(self.source, str):
+            raise TypeError(f"source must be a str, got {type(self.source).__name__}")
 
     @property
     def duration(self):
@@ -356,9 +375,11 @@ def write_log(log, path, digits=6):
     """
     if not isinstance(log, Log):
         raise TypeError(f"log must be a Log, got {type(log).__name__}")
+    _path("path", path)
+    digits = _whole("digits", digits, 1, 17)
     names = list(log.channels)
     table = np.column_stack([log.t] + [log.channels[n] for n in names])
-    fmt = ["%.6f"] + [f"%.{int(digits)}g"] * len(names)
+    fmt = ["%.6f"] + [f"%.{digits}g"] * len(names)
     np.savetxt(path, table, fmt=fmt, delimiter=",", header=",".join(["t", *names]), comments="")
 
 
@@ -461,10 +482,7 @@ def ride_report(log, seat="seat_az", exposure_hours=8.0):
         raise ValueError(
             f"seat must name a channel of the log ({', '.join(log.channels)}); got {seat!r}"
         )
-    if isinstance(exposure_hours, bool) or not isinstance(exposure_hours, (int, float)):
-        raise TypeError(f"exposure_hours must be a number, got {type(exposure_hours).__name__}")
-    if not (math.isfinite(exposure_hours) and exposure_hours > 0):
-        raise ValueError(f"exposure_hours must be finite and > 0 h, got {exposure_hours!r}")
+    exposure_hours = _positive("exposure_hours", exposure_hours, 24.0, unit="h (a day's)")
     signal = log.channels[seat] - np.mean(log.channels[seat])
     with warnings.catch_warnings():
         # scipy flags the interpolated design at low logger rates; weight() meets its own
@@ -527,30 +545,58 @@ def _welch(x, fs, segment):
     return scipy.signal.welch(x, fs=fs, nperseg=samples, detrend="constant")
 
 
+# Argument checks: road's _real and _array (the common checks of every public function),
+# with the bounds this module needs.
+
+
 def _signal(name, x, minimum=16):
-    x = np.asarray(x, dtype=float)
-    if x.ndim != 1 or x.size < minimum:
+    """A 1-D finite real signal of at least `minimum` samples, as floats."""
+    x = _array(name, x, shape=("T",))
+    if x.size < minimum:
         raise ValueError(f"{name} must be 1-D with at least {minimum} samples, got {x.shape}")
-    if not np.all(np.isfinite(x)):
-        raise ValueError(f"{name} must be finite (no NaN or inf)")
     return x
 
 
-def _positive(name, value):
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
-    value = float(value)
-    if not math.isfinite(value) or value <= 0:
-        raise ValueError(f"{name} must be finite and > 0, got {value!r}")
-    return value
+def _positive(name, value, high=math.inf, unit=""):
+    """A finite real number > 0 (and <= high) as a float; numpy scalars pass, bools do not."""
+    return _real(name, value, 0.0, high, above=True, unit=unit)
+
+
+def _whole(name, value, low, high):
+    """A whole number (Python or numpy int, not a bool) with low <= value <= high, as an int."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise TypeError(f"{name} must be a whole number, got {type(value).__name__} {value!r:.50}")
+    if not low <= value <= high:
+        raise ValueError(f"{name} must be a whole number from {low} to {high}, got {value!r}")
+    return int(value)
+
+
+def _samples(names, count):
+    """Refuse a record of more than MAX_SAMPLES samples before allocating it."""
+    if count > MAX_SAMPLES:
+        raise ValueError(f"{names} = {count:.3g} samples is too many: at most {MAX_SAMPLES:.0e}")
+    return int(round(count))
+
+
+def _dof(name, value):
+    """The DoF index of a DoF name (:func:`bajanb.simulation.dof_index`), errors naming `name`."""
+    try:
+        return dof_index(value)
+    except (TypeError, ValueError) as error:
+        raise type(error)(f"{name}: {error}") from None
+
+
+def _path(name, path):
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"{name} must be a str or os.PathLike, got {type(path).__name__}")
 
 
 def _band(name, band):
-    try:
-        low, high = (float(b) for b in band)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a pair (low, high), got {band!r}") from None
-    if not (0 < low < high and math.isfinite(high)):
+    if isinstance(band, (str, bytes)) or not hasattr(band, "__len__") or len(band) != 2:
+        raise TypeError(f"{name} must be a pair (low, high), got {band!r:.60}")
+    low = _positive(f"{name}[0] (low)", band[0])
+    high = _positive(f"{name}[1] (high)", band[1])
+    if not low < high:
         raise ValueError(f"{name} must be (low, high) with 0 < low < high, got {band!r}")
     return low, high
 
@@ -619,12 +665,13 @@ def synthetic_profile(road, length, dx, waviness=2.0, seed=None, band=ISO_BAND):
     True
     """
     gd0 = roughness_coefficient(road)
-    length, dx = _positive("length", length), _positive("dx", dx)
-    waviness = _positive("waviness", waviness)
+    length, dx = _positive("length", length, unit="m"), _positive("dx", dx, unit="m")
+    waviness = _positive("waviness", waviness, 10.0)
+    seed = _seed(seed)
     low, high = _band("band", band)
     if high >= 0.5 / dx:
         raise ValueError(f"dx={dx} m is too coarse: band top {high} cycles/m >= 1/(2 dx)")
-    steps = int(round(length / dx))
+    steps = _samples("length/dx", length / dx)
     k = np.arange(math.ceil(low * length), math.floor(high * length) + 1)
     k = k[k >= 1]
     if k.size == 0:
@@ -717,7 +764,8 @@ def classify_profile(height, dx, band=ISO_BAND, segment_length=None, bins_per_de
     length = height.size * dx
     if segment_length is None:
         segment_length = min(length / 4, 8 / low)
-    segment_length = _positive("segment_length", segment_length)
+    segment_length = _positive("segment_length", segment_length, unit="m")
+    bins_per_decade = _whole("bins_per_decade", bins_per_decade, 1, 1000)
     if segment_length > length:
         raise ValueError(f"segment_length={segment_length} m is longer than the record {length} m")
     n, psd = _welch(height, 1 / dx, segment_length)
@@ -816,16 +864,21 @@ def synthetic_log(
     if not isinstance(params, FullCarParameters):
         raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
     speed, duration, fs = (
-        _positive("speed", speed),
-        _positive("duration", duration),
-        _positive("fs", fs),
+        _positive("speed", speed, 1e3, unit="m/s"),
+        _positive("duration", duration, unit="s"),
+        _positive("fs", fs, unit="Hz"),
     )
-    if not (isinstance(noise, (int, float)) and math.isfinite(noise) and noise >= 0):
-        raise ValueError(f"noise must be finite and >= 0, got {noise!r}")
+    noise = _real("noise", noise, 0.0, 1e3)
+    if seed is not None:
+        seed = _whole("seed", seed, 0, 2**63 - 2)
+    if channels is not None and not isinstance(channels, dict):
+        raise TypeError(f"channels must be a dict or None, got {type(channels).__name__}")
     channels = dict(LOG_CHANNELS if channels is None else channels)
-    dofs = [dof_index(name) for name in channels.values()]
+    dofs = [_dof(f"channels[{key!r}]", name) for key, name in channels.items()]
     top = min(ISO_BAND[1], 0.95 * fs / (2 * speed))
-    steps = int(round(duration * fs))
+    steps = _samples("duration * fs", duration * fs)
+    if steps < 2:
+        raise ValueError(f"duration * fs = {duration * fs:g}: a log needs at least 2 samples")
     duration = steps / fs
     lines = road_lines(road, speed, duration, 1 / fs, seed, band=(ISO_BAND[0], top))
     delay = np.exp(-2j * np.pi * lines.f * params.wheelbase / speed)
@@ -881,6 +934,7 @@ def write_example_log(path, duration=1200.0, fs=100.0, seed=13):
     str or os.PathLike
         `path`.
     """
+    _path("path", path)
     write_log(example_log(duration, fs, seed), path)
     return path
 
@@ -1002,11 +1056,18 @@ def estimate_roughness(
     >>> est.road_class, bool(abs(est.gd_n0 / 4096e-6 - 1) < 0.1)
     ('E', True)
     """
-    fs, speed = _positive("fs", fs), _positive("speed", speed)
-    x = _signal("acceleration", acceleration, minimum=int(4 * segment * fs))
+    fs, speed = _positive("fs", fs, unit="Hz"), _positive("speed", speed, 1e3, unit="m/s")
+    segment = _positive("segment", segment, unit="s")
+    bins_per_decade = _whole("bins_per_decade", bins_per_decade, 1, 1000)
+    x = _signal("acceleration", acceleration)
+    if x.size < 4 * segment * fs:
+        raise ValueError(
+            f"acceleration holds {x.size} samples, fewer than 4 Welch segments of "
+            f"segment={segment:g} s at fs={fs:g} Hz"
+        )
     if not isinstance(params, FullCarParameters):
         raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
-    index_dof = dof_index(dof)
+    index_dof = _dof("dof", dof)
     low, high = _band("band", _default_band(speed, fs) if band is None else band)
     if high >= fs / 2:
         raise ValueError(f"band top {high} Hz must be below the Nyquist frequency {fs / 2} Hz")
@@ -1210,9 +1271,18 @@ def identify_suspension(
                 f"speed names no channel of the log ({', '.join(log.channels)}): {speed!r}"
             )
         speed = float(np.mean(log.channels[speed]))
-    speed = _positive("speed", speed)
+    speed = _positive("speed", speed, 1e3, unit="m/s")
+    bins_per_decade = _whole("bins_per_decade", bins_per_decade, 1, 1000)
+    max_nfev = _whole("max_nfev", max_nfev, 1, 10**6)
+    if channels is not None and not isinstance(channels, dict):
+        raise TypeError(f"channels must be a dict or None, got {type(channels).__name__}")
     fit_roughness = bool(fit_roughness) or road is None
     gd0 = 1e-3 if road is None else roughness_coefficient(road)
+    if gd0 < MIN_ROUGHNESS:
+        raise ValueError(
+            f"road as Gd(n0) must be >= {MIN_ROUGHNESS:g} m^3 (the model's spectra underflow "
+            f"below it), got {gd0!r}"
+        )
     channels = dict(LOG_CHANNELS if channels is None else channels)
     if not channels:
         raise ValueError("channels must map at least one log channel to a DoF")
@@ -1221,11 +1291,13 @@ def identify_suspension(
             raise ValueError(
                 f"channels: no channel {name!r} in the log ({', '.join(log.channels)})"
             )
-    dofs = [dof_index(d) for d in channels.values()]
+    dofs = [_dof(f"channels[{key!r}]", d) for key, d in channels.items()]
     low, high = _band("band", _default_band(speed, log.fs) if band is None else band)
     if high >= log.fs / 2:
         raise ValueError(f"band top {high} Hz must be below the Nyquist frequency {log.fs / 2} Hz")
-    segment = _positive("segment", segment)
+    segment = _positive("segment", segment, unit="s")
+    if segment * log.fs < 16:
+        raise ValueError(f"segment={segment:g} s holds fewer than 16 samples at fs={log.fs:g} Hz")
     if log.duration < 4 * segment:
         raise ValueError(
             f"log: {log.duration:g} s is too short for Welch segments of "
@@ -1308,14 +1380,14 @@ def identify_suspension(
         )
     at_limit = [n for n, v in zip(names, result.x, strict=True) if bound - abs(v) < 1e-3]
     if at_limit:
-        raise ConvergenceError(
+        raise _NoFit(
             f"identify_suspension ran into the search limit (x10 or /10) on "
             f"{', '.join(at_limit)}: no car in the range fits the log (check road, speed "
             "and channels)"
         )
     rank = np.linalg.matrix_rank(result.jac)
     if rank < len(names):
-        raise ConvergenceError(
+        raise _NoFit(
             f"identify_suspension: the channels {list(channels)} do not determine all of "
             f"{', '.join(names)} (Jacobian rank {rank} < {len(names)})"
         )
@@ -1387,11 +1459,15 @@ def static_sag(params=BAJA, gravity=GRAVITY):
     >>> bool(abs(sag[0] / front - 1) < 1e-9)
     True
     """
+    static_wheel_loads(params, gravity)  # checks params and gravity: a car that can stand
     M, _, K = matrices(params)
     weights = np.zeros(8)
     weights[[0, 1, 4, 5, 6, 7]] = -np.diag(M)[[0, 1, 4, 5, 6, 7]] * gravity
-    rest = np.linalg.solve(K, weights)
-    return -(suspension_rows(params) @ rest)
+    with np.errstate(all="ignore"):
+        sag = -(suspension_rows(params) @ np.linalg.solve(K, weights))
+    if not np.all(np.isfinite(sag)):
+        raise ValueError("params: the static sag is not finite (K is numerically singular)")
+    return sag
 
 
 def _quadratic(T, S):
@@ -1531,8 +1607,12 @@ def seat_aw_time_domain(params, road, speed, duration=300.0, dt=1e-3, seed=0):
     float
         a_w of the seat (ISO 2631-1 Wk, 6.1), m/s^2.
     """
+    duration = _real("duration (more than the 5 s left out)", duration, 5.0, above=True, unit="s")
+    dt = _positive("dt", dt, unit="s")
+    if duration - 5.0 < 16 * dt:
+        raise ValueError(f"duration={duration!r} s leaves fewer than 16 steps of dt={dt!r} s")
     run = simulate(road, speed=speed, duration=duration, dt=dt, params=params, seed=seed)
-    return rms(weight(run.a[:, 0], 1 / dt, "Wk")[run.t >= 5.0])
+    return rms(weight(run.a[:, 0], 1 / run.dt, "Wk")[run.t >= 5.0])
 
 
 def optimise_setup(
@@ -1607,15 +1687,23 @@ def optimise_setup(
     if not isinstance(params, FullCarParameters):
         raise TypeError(f"params must be a FullCarParameters, got {type(params).__name__}")
     roughness_coefficient(road)
-    speeds = tuple(float(_positive("speeds", v)) for v in np.atleast_1d(speeds).tolist())
+    speeds = np.atleast_1d(_array("speeds", speeds))
+    if speeds.ndim != 1:
+        raise ValueError(f"speeds must be a speed or a 1-D sequence of speeds, got {speeds.shape}")
+    speeds = tuple(_real(f"speeds[{i}]", v, 1e-3, 1e3, unit="m/s") for i, v in enumerate(speeds))
     if not speeds:
         raise ValueError("speeds must hold at least one speed in m/s")
     if objective not in ("seat_aw", "tire_load"):
         raise ValueError(f"objective must be 'seat_aw' or 'tire_load', got {objective!r}")
     limits = _check_limits(limits)
-    if not (isinstance(pareto_points, int) and pareto_points >= 2):
-        raise ValueError(f"pareto_points must be an int >= 2, got {pareto_points!r}")
-    model = _RideModel(road, speeds, params, int(points))
+    pareto_points = _whole("pareto_points", pareto_points, 2, 1000)
+    points = _whole("points", points, 8, 10**6)
+    if not isinstance(confirm, (bool, np.bool_)):
+        raise TypeError(f"confirm must be a bool, got {type(confirm).__name__}")
+    if confirm:
+        confirm_duration = _real("confirm_duration", confirm_duration, 5.0, above=True, unit="s")
+        confirm_dt = _positive("confirm_dt", confirm_dt, unit="s")
+    model = _RideModel(road, speeds, params, points)
     lower, upper = np.log(limits["scales"][0]), np.log(limits["scales"][1])
     bounds = [(lower, upper)] * 4
     cache = {}
