@@ -758,7 +758,7 @@ def classify_profile(height, dx, band=ISO_BAND, segment_length=None, bins_per_de
     >>> fit.road_class, bool(abs(fit.waviness - 2.2) < 0.05)
     ('E', True)
     """
-    dx = _positive("dx", dx)
+    dx = _real("dx", dx, 1e-12, unit="m")
     height = _signal("height", height, minimum=64)
     low, high = _band("band", band)
     length = height.size * dx
@@ -768,6 +768,10 @@ def classify_profile(height, dx, band=ISO_BAND, segment_length=None, bins_per_de
     bins_per_decade = _whole("bins_per_decade", bins_per_decade, 1, 1000)
     if segment_length > length:
         raise ValueError(f"segment_length={segment_length} m is longer than the record {length} m")
+    if segment_length < 16 * dx:
+        raise ValueError(
+            f"segment_length={segment_length} m holds fewer than 16 samples of dx={dx} m"
+        )
     n, psd = _welch(height, 1 / dx, segment_length)
     fit_low, fit_high = max(low, 8 / segment_length), min(high, 0.4 / dx)
     if fit_low >= fit_high / 2:
