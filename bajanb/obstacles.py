@@ -333,7 +333,7 @@ def envelope(height, dx, contact_length=CONTACT_LENGTH, method="moving_average")
     contact_length = _length("envelope", "contact_length", contact_length)
     if contact_length / (2 * dx) > MAX_SAMPLES:
         raise ValueError(f"contact_length / dx = {contact_length / dx:.3g} steps is too many")
-    if method is None:
+    if method is None or height.size == 0:
         return height.copy()
     half = max(int(round(contact_length / (2 * dx))), 1)  # half the patch, in steps
     padded = np.pad(height, half, mode="edge")
