@@ -418,3 +418,155 @@ def test_the_copies_of_the_checks_are_alike():
         assert inspect.getsource(getattr(modal, helper)) == inspect.getsource(
             getattr(integration, helper)
         )
+
+
+# --- round 2: the other public modules (wheelhop, design, explorer, measured, obstacles,
+# shocks, droptest, quartercar) ---------------------------------------------------------------
+
+
+def test_bump_stops_take_numpy_numbers():
+    from bajanb.wheelhop import BumpStops
+
+    stops = BumpStops(np.float32(0.05), np.int64(1) / 10, np.int64(200_000))
+    assert (stops.compression, stops.extension, stops.stiffness) == (
+        pytest.approx(0.05),
+        0.1,
+        2e5,
+    )
+    assert type(stops.stiffness) is float
+    assert BumpStops(compression=np.int64(1)).compression == 1.0
+
+
+def test_quarter_car_takes_numpy_numbers():
+    from bajanb.quartercar import QuarterCarParameters, response_variances
+
+    corner = QuarterCarParameters(np.int64(55), np.float32(9.5), 14420, np.int64(1500), 4e4)
+    assert type(corner.sprung_mass) is float and corner.unsprung_mass == 9.5
+    assert response_variances(corner, "C", np.int64(10)).body_acceleration > 0
+
+
+def _round_2_refusals():
+    from bajanb import design, explorer, measured, obstacles, quartercar
+    from bajanb.droptest import bottom_out_height, drop_test
+    from bajanb.shocks import Damper, Spring
+    from bajanb.wheelhop import BumpStops, newmark_contact
+
+    one = (np.eye(1), np.zeros((1, 1)), np.zeros((1, 1)))
+    tire = ([0], [1e4], [0.0], [10.0])
+    road = np.zeros((5, 1))
+    return [
+        (lambda: BumpStops(compression=True), TypeError, "compression must be a real number"),
+        (lambda: BumpStops(stiffness=1 + 0j), TypeError, "stiffness must be a real number"),
+        (lambda: BumpStops(extension="0.1"), TypeError, "extension must be a real number"),
+        (lambda: BumpStops(stiffness=np.nan), ValueError, "stiffness must be finite"),
+        (lambda: newmark_contact(*one, True, *tire, road, road), TypeError, "dt must be a real"),
+        (lambda: newmark_contact(*one, 1e-300, *tire, road, road), ValueError, "dt = 1e-300"),
+        (
+            lambda: newmark_contact(*one, 1e-3, [3], *tire[1:], road, road),
+            ValueError,
+            r"tire_dof must be .* in \[0, 1\)",
+        ),
+        (
+            lambda: newmark_contact(*one, 1e-3, *tire, road * (1 + 1j), road),
+            TypeError,
+            "z must hold real",
+        ),
+        (lambda: drop_test(height=True), TypeError, "height .* must be a real number"),
+        (lambda: drop_test(dt=np.complex128(1e-4)), TypeError, "dt must be a real number"),
+        (lambda: drop_test(duration=1e300), ValueError, "duration/dt = .* too many"),
+        (lambda: bottom_out_height(0.1, dt=1.0), ValueError, "dt"),
+        (
+            lambda: Damper([-1.0, 0.0, 1.0], np.array([-900.0, 0.0, 1500.0]) * (1 + 0j)),
+            TypeError,
+            "Damper: forces must hold real",
+        ),
+        (lambda: Damper([-1.0, 0.0, 1.0], ["-9", "0", "9"]), TypeError, "forces must hold real"),
+        (lambda: Damper([-1, 0, 1], [-1e300, 0, 1e300]), ValueError, "forces must lie within"),
+        (lambda: Damper.linear(1500 + 0j), TypeError, "damping must be a real number"),
+        (lambda: Damper.asymmetric(1e3, 2e3, knee=10**400), ValueError, "knee must be finite"),
+        (lambda: Spring.linear(True), TypeError, "stiffness must be a real number"),
+        (lambda: Spring([0.0, 0.1], [0.0, 1e3], motion_ratio=None), TypeError, "motion_ratio"),
+        (lambda: Damper.from_csv(0), TypeError, "source must be a path or CSV text"),
+        (lambda: quartercar.road_velocity_psd("C", 1e300), ValueError, "speed must be finite"),
+        (lambda: quartercar.transmissibility(["1"]), TypeError, "f must hold real"),
+        (
+            lambda: quartercar.QuarterCarParameters(True, 10, 1e4, 1e3, 4e4),
+            TypeError,
+            "sprung_mass must be a real number",
+        ),
+        (lambda: design.scale_suspension(front_damping=True), TypeError, "front_damping"),
+        (lambda: design.DesignLimits(sigmas=10**400), ValueError, "sigmas must be finite"),
+        (lambda: design.sweep("C", 10.0, [1.0] * 200, [1.0] * 200), ValueError, "at most 10000"),
+        (lambda: design.static_sag(FullCarParameters(seat_stiffness=0.0)), ValueError, "stand"),
+        (lambda: explorer.car(stiffness_scale="2"), TypeError, "stiffness_scale"),
+        (lambda: explorer.minmax_decimate([np.nan], [np.nan], 10), ValueError, "x must be"),
+        (lambda: explorer.nice_ceiling(1e300), ValueError, "value must be finite"),
+        (
+            lambda: explorer.mode_sensitivity(params=FullCarParameters(seat_stiffness=0.0)),
+            ValueError,
+            "params: the car has a mode at",
+        ),
+        (lambda: explorer.seat_response(seed=[1]), TypeError, "seed must be"),
+        (lambda: measured.class_of(10**400), ValueError, "gd_n0 must be finite"),
+        (lambda: measured.Log([0.0, 1.0], True, {}), TypeError, "fs must be a real number"),
+        (lambda: measured.Log([0.0, 1.0], 1.0, {"a": [0, np.nan]}), ValueError, r"channels\['a'\]"),
+        (
+            lambda: measured.synthetic_profile("C", 1e12, 1e-3),
+            ValueError,
+            "length/dx = 1e\\+15 samples is too many",
+        ),
+        (lambda: measured.synthetic_log(duration=1e300), ValueError, "duration \\* fs"),
+        (lambda: measured.ride_report(measured.Log([0, 1], 1, {}), "x"), ValueError, "seat must"),
+        (
+            lambda: measured.estimate_roughness(np.zeros(4000), 50.0, 10.0, 0, segment=5.0),
+            TypeError,
+            "dof: ",
+        ),
+        (
+            lambda: measured.seat_aw_time_domain(BAJA, "C", 10.0, duration=2.0),
+            ValueError,
+            "duration .* must be finite and > 5",
+        ),
+        (
+            lambda: measured.classify_profile(np.ones(100), 5e-324),
+            ValueError,
+            "dx must be finite and >= 1e-12",
+        ),
+        (
+            lambda: measured.optimise_setup(BAJA, "C", [[10.0], [20.0, 1.0]]),
+            ValueError,
+            "speeds must be an array",
+        ),
+        (lambda: measured.optimise_setup(BAJA, "C", 10.0, points=2.5), TypeError, "points"),
+        (lambda: obstacles.Bump(0.1, 10**400), ValueError, "Bump: length must be finite"),
+        (lambda: obstacles.envelope(1 + 1j, 0.05), TypeError, "height must hold real"),
+        (lambda: obstacles.check_obstacles((), []), TypeError, "section_length must be a real"),
+        (
+            lambda: obstacles.obstacle_heights((obstacles.Bump(0.1, 1.0),), 1e-12),
+            ValueError,
+            "samples of dx",
+        ),
+    ]
+
+
+@pytest.mark.parametrize("index", range(len(_round_2_refusals())))
+def test_round_2_refused_by_name(index):
+    call, kind, match = _round_2_refusals()[index]
+    with pytest.raises(kind, match=match):
+        call()
+
+
+def test_an_empty_profile_envelopes_to_an_empty_one():
+    from bajanb.obstacles import envelope
+
+    assert envelope([], 0.05).shape == (0,)
+
+
+def test_a_log_no_car_fits_is_a_convergence_error_and_a_value_error():
+    from bajanb.measured import identify_suspension, synthetic_log
+    from bajanb.wheelhop import ConvergenceError
+
+    log = synthetic_log(duration=60.0, fs=50.0, seed=0)
+    with pytest.raises(ConvergenceError, match="check road, speed") as caught:
+        identify_suspension(log, 3.0, "D", segment=5.0, bins_per_decade=10)
+    assert isinstance(caught.value, ValueError)

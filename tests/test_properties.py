@@ -22,13 +22,21 @@ import bajanb
 from bajanb import (
     comfort,
     course,
+    design,
+    droptest,
     endurance,
+    explorer,
     fullcar,
     integration,
+    measured,
     modal,
+    obstacles,
+    quartercar,
     road,
+    shocks,
     simulation,
     spectral,
+    wheelhop,
 )
 
 BAJA = fullcar.BAJA
@@ -41,6 +49,9 @@ LAP_ROAD = course.course_road(LAP)
 STREAM = integration.newmark_stream(M2, C2, K2, 0.01)
 STREAM_STATE = integration.newmark_stream_state(STREAM)
 MTVV_STATE = comfort.mtvv_state(10.0, 1.0)
+LOG = measured.synthetic_log(duration=60.0, fs=50.0, seed=0)
+METRICS = design.ride_metrics("C", 10.0)
+BUMP = obstacles.Bump(0.1, 1.0, position=5.0)
 
 HOSTILE_SCALARS = [
     0,
@@ -176,6 +187,104 @@ CASES = [
     (course.Section, dict(name="s", road_class="D", length=100.0, speed=10.0)),
     (course.course_road, dict(course=LAP, seed=1, dx=0.05)),
     (course.course_wheel_inputs, dict(road=LAP_ROAD, t=[0.0, 1.0], wheelbase=1.4)),
+    # the other public modules (issue 16, round 2)
+    (wheelhop.BumpStops, dict(compression=0.1, extension=0.08, stiffness=2e5)),
+    (
+        design.scale_suspension,
+        dict(
+            params=BAJA,
+            front_stiffness=1.2,
+            rear_stiffness=0.8,
+            front_damping=1.0,
+            rear_damping=0.5,
+            seat_stiffness=1.0,
+        ),
+    ),
+    (design.ride_metrics, dict(road_class="C", speed=10.0, params=BAJA)),
+    (
+        design.sweep,
+        dict(road_class="C", speed=10.0, stiffness_scales=[0.5, 1.0], damping_scales=[1.0]),
+    ),
+    (design.DesignLimits, dict(static_sag=0.1, travel=0.1, sigmas=3.0)),
+    (design.static_sag, dict(params=BAJA, gravity=9.81)),
+    (design.travel_at_sigmas, dict(road_class="C", speed=10.0, params=BAJA, sigmas=3.0)),
+    (design.tire_load_at_sigmas, dict(road_class="C", speed=10.0, params=BAJA, sigmas=3.0)),
+    (design.margins_from_metrics, dict(metrics=METRICS, sag=[0.05, 0.05, 0.04, 0.04])),
+    (design.constraint_margins, dict(road_class="C", speed=10.0, params=BAJA)),
+    (
+        explorer.car,
+        dict(
+            stiffness_scale=1.2,
+            damping_scale=0.8,
+            rear_stiffness_scale=1.0,
+            seat_stiffness_scale=1.0,
+            params=BAJA,
+        ),
+    ),
+    (explorer.minmax_decimate, dict(x=np.arange(100.0), y=np.sin(np.arange(100.0)), bins=10)),
+    (explorer.nice_ceiling, dict(value=3.7)),
+    (explorer.mode_names, dict(params=BAJA)),
+    (explorer.mode_sensitivity, dict(factor=1.25, params=BAJA)),
+    (measured.Log, dict(t=np.arange(4.0) / 2, fs=2.0, channels={"a": np.zeros(4)})),
+    (measured.ride_report, dict(log=LOG, seat="seat_az", exposure_hours=8.0)),
+    (measured.class_of, dict(gd_n0=3e-4)),
+    (
+        measured.synthetic_profile,
+        dict(road="C", length=100.0, dx=0.1, waviness=2.0, seed=0, band=(0.05, 2.0)),
+    ),
+    (
+        measured.classify_profile,
+        dict(
+            height=measured.synthetic_profile("C", 200.0, 0.1, seed=0),
+            dx=0.1,
+            band=(0.05, 2.0),
+            segment_length=50.0,
+            bins_per_decade=10,
+        ),
+    ),
+    (
+        measured.estimate_roughness,
+        dict(
+            acceleration=LOG.channels["seat_az"],
+            fs=50.0,
+            speed=10.0,
+            dof="seat",
+            band=(0.5, 10.0),
+            segment=5.0,
+            bins_per_decade=10,
+        ),
+    ),
+    (measured.static_sag, dict(params=BAJA, gravity=9.81)),
+    (obstacles.Bump, dict(height=0.1, length=1.0, position=2.0)),
+    (obstacles.Pothole, dict(depth=0.1, length=1.0, position=2.0)),
+    (obstacles.LogObstacle, dict(diameter=0.2, position=2.0)),
+    (obstacles.Step, dict(height=0.1, position=2.0, plateau=5.0, ramp=1.0)),
+    (obstacles.Jump, dict(height=0.5, length=3.0, position=2.0)),
+    (obstacles.envelope, dict(height=np.r_[np.zeros(20), np.ones(5), np.zeros(20)], dx=0.05)),
+    (obstacles.check_obstacles, dict(obstacles=(BUMP,), section_length=20.0)),
+    (obstacles.obstacle_heights, dict(obstacles=(BUMP,), dx=0.05, offset=1.0, contact_length=0.2)),
+    (shocks.Damper, dict(velocities=[-1.0, 0.0, 1.0], forces=[-900.0, 0.0, 1500.0])),
+    (shocks.Damper.linear, dict(damping=1500.0, motion_ratio=0.8)),
+    (
+        shocks.Damper.asymmetric,
+        dict(bump=1000.0, rebound=2000.0, knee=0.1, high_speed_bump=400.0, motion_ratio=0.8),
+    ),
+    # (Damper.from_csv: a source such as "1" is a path, whose absence is a FileNotFoundError;
+    # its numbers go through Damper, its motion_ratio as below)
+    (shocks.Spring, dict(travels=[0.0, 0.1], forces=[0.0, 2000.0], motion_ratio=0.8)),
+    (shocks.Spring.linear, dict(stiffness=2e4, motion_ratio=0.8)),
+    (shocks.car_shock_links, dict(params=BAJA, gravity=9.81)),
+    (shocks.contact_structure, dict(params=BAJA, at_static=False)),
+    (quartercar.QuarterCarParameters, dict(**dataclasses.asdict(quartercar.BAJA_FRONT))),
+    (quartercar.roughness_coefficient, dict(road_class="C")),
+    (quartercar.road_velocity_psd, dict(road_class="C", speed=10.0)),
+    (quartercar.transmissibility, dict(f=[0.0, 1.0, 10.0], params=quartercar.BAJA_FRONT)),
+    (quartercar.state_space, dict(params=quartercar.BAJA_FRONT)),
+    (
+        quartercar.response_variances,
+        dict(params=quartercar.BAJA_FRONT, road_class="C", speed=10.0),
+    ),
+    (quartercar.optimum_damping, dict(params=quartercar.BAJA_REAR)),
 ]
 SLOW_CASES = [
     (
@@ -186,11 +295,71 @@ SLOW_CASES = [
         endurance.ride_statistics,
         dict(course_or_road_class="C", speed=10.0, duration=1.5, dt=0.002, chunk=0.5),
     ),
+    (
+        wheelhop.newmark_contact,
+        dict(
+            M=np.eye(1) * 10.0,
+            C=np.zeros((1, 1)),
+            K=np.zeros((1, 1)),
+            dt=1e-3,
+            tire_dof=[0],
+            tire_stiffness=[4e4],
+            tire_damping=[10.0],
+            static_load=[98.1],
+            z=np.zeros((100, 1)),
+            z_rate=np.zeros((100, 1)),
+            u0=[0.01],
+            v0=[0.0],
+            max_iterations=30,
+        ),  # not tolerance: one below rounding (0, 1e-300) raises ConvergenceError, as it should
+    ),
+    (droptest.drop_test, dict(params=BAJA, height=0.05, duration=0.3, dt=1e-3, gravity=9.81)),
+    (
+        droptest.bottom_out_height,
+        dict(travel=0.05, highest=0.5, tolerance=0.1, dt=2e-3, gravity=9.81),
+    ),
+    (
+        explorer.seat_response,
+        dict(
+            road_class="C",
+            speed_kmh=36.0,
+            stiffness_scale=1.0,
+            damping_scale=1.0,
+            duration=3.0,
+            dt=0.005,
+            seed=0,
+            settle=1.0,
+        ),
+    ),
+    (
+        measured.synthetic_log,
+        dict(params=BAJA, road="D", speed=10.0, duration=20.0, fs=50.0, noise=0.05, seed=0),
+    ),
+    (measured.example_log, dict(duration=20.0, fs=50.0, seed=1)),
+    (
+        measured.identify_suspension,
+        dict(log=LOG, speed=10.0, road="D", segment=5.0, bins_per_decade=10, max_nfev=200),
+    ),
+    (
+        measured.seat_aw_time_domain,
+        dict(params=BAJA, road="C", speed=10.0, duration=6.0, dt=0.005, seed=0),
+    ),
+    (
+        measured.optimise_setup,
+        dict(params=BAJA, road="C", speeds=[10.0], pareto_points=2, confirm=False, points=50),
+    ),
+    (design.constrained_optimum, dict(road_class="C", speed=10.0, params=BAJA)),
 ]
+
+
+DOCUMENTED_NAN = {"identify_suspension(...).model"}
+"""Results documented to hold NaN: SuspensionFit.model is NaN outside the fitted band."""
 
 
 def check_finite(result, where="result"):
     """Every number inside `result` (arrays, scalars, tuples, dataclasses, dicts) is finite."""
+    if where in DOCUMENTED_NAN:
+        return
     if isinstance(result, np.ndarray):
         if result.dtype.kind in "fc":
             assert np.all(np.isfinite(result)), f"{where} holds NaN or inf"
@@ -225,7 +394,7 @@ def call_and_judge(function, kwargs):
 
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")  # the small-angle warning of simulate
 @pytest.mark.parametrize(
-    "function, legal", CASES, ids=[f"{f.__module__}.{f.__name__}" for f, _ in CASES]
+    "function, legal", CASES, ids=[f"{f.__module__}.{f.__qualname__}" for f, _ in CASES]
 )
 def test_every_call_is_finite_or_a_named_error(function, legal):
     @settings(
@@ -244,7 +413,7 @@ def test_every_call_is_finite_or_a_named_error(function, legal):
 
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")
 @pytest.mark.parametrize(
-    "function, legal", SLOW_CASES, ids=[f"{f.__module__}.{f.__name__}" for f, _ in SLOW_CASES]
+    "function, legal", SLOW_CASES, ids=[f"{f.__module__}.{f.__qualname__}" for f, _ in SLOW_CASES]
 )
 def test_slow_entry_points_are_finite_or_a_named_error(function, legal):
     @settings(
@@ -284,8 +453,9 @@ def test_legal_scales_of_the_car_give_finite_results():
 
 
 def test_every_public_function_of_the_core_modules_is_exercised():
-    """A new public function of road, fullcar, modal, integration, comfort or spectral must be
-    added to CASES (or listed here as not taking user numbers)."""
+    """A new public function of road, fullcar, modal, integration, comfort or spectral, or of
+    wheelhop, design, explorer, measured, obstacles, shocks, droptest or quartercar, must be
+    added to CASES or SLOW_CASES (or listed here as not taking user numbers)."""
     covered = {f for f, _ in CASES + SLOW_CASES}
     not_numeric = {
         road.road_lines,  # same checks as road_profile (road_profile calls it)
@@ -303,8 +473,17 @@ def test_every_public_function_of_the_core_modules_is_exercised():
         comfort.weight_chunk,
         comfort.mtvv_value,  # takes a state built by mtvv_state and mtvv_chunk
         spectral.acceleration_rms,  # a thin wrapper of spectral_response
+        explorer.compare,  # take SeatResponse results, not user numbers
+        explorer.readout,
+        explorer.readout_html,
+        measured.read_log,  # files: the numbers read go through Log; I/O errors are OSError
+        measured.write_log,
+        measured.write_example_log,
+        shocks.axle_pair,  # checks a (front, rear) pair of Damper or Spring objects
     }
-    for module in (road, fullcar, modal, integration, comfort, spectral):
+    modules = (road, fullcar, modal, integration, comfort, spectral)
+    modules += (wheelhop, design, explorer, measured, obstacles, shocks, droptest, quartercar)
+    for module in modules:
         for name, value in vars(module).items():
             if name.startswith("_") or not inspect.isfunction(value):
                 continue
@@ -312,3 +491,9 @@ def test_every_public_function_of_the_core_modules_is_exercised():
                 continue
             assert value in covered | not_numeric, f"{module.__name__}.{name} is not tested"
     assert bajanb.simulate in covered
+    # and every dataclass of those modules that checks its fields
+    for module in modules:
+        for name, value in vars(module).items():
+            checks = inspect.isclass(value) and "__post_init__" in vars(value)
+            if checks and value.__module__ == module.__name__ and not name.startswith("_"):
+                assert value in covered, f"{module.__name__}.{name} is not tested"
