@@ -68,16 +68,21 @@ def scale_suspension(
     params : FullCarParameters, optional
         The car to scale (Table 2's by default).
     front_stiffness, rear_stiffness : float, optional
-        Factors on k2 = k3 (front) and k4 = k5 (rear), dimensionless, > 0.
+        Factors on k2 = k3 (front) and k4 = k5 (rear), dimensionless, > 0 and <= 1e3.
     front_damping, rear_damping : float, optional
-        Factors on c2 = c3 (front) and c4 = c5 (rear), dimensionless, > 0.
+        Factors on c2 = c3 (front) and c4 = c5 (rear), dimensionless, > 0 and <= 1e3.
     seat_stiffness : float, optional
-        Factor on the seat cushion stiffness k1, dimensionless, > 0.
+        Factor on the seat cushion stiffness k1, dimensionless, > 0 and <= 1e3.
 
     Returns
     -------
     FullCarParameters
         The scaled car; every other parameter is `params`'s.
+
+    Raises
+    ------
+    ValueError
+        If a scaled value leaves :data:`bajanb.fullcar.PARAMETER_RANGES`.
 
     Examples
     --------

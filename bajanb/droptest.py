@@ -195,7 +195,7 @@ def drop_test(
     ----------
     params : FullCarParameters, optional
     height : float, optional
-        Gap between the tires and the ground at release, m, >= 0.
+        Gap between the tires and the ground at release, m, 0 to 100.
     duration : float, optional
         Simulated time in s from the release, long enough to land: > sqrt(2 h / g).
     dt : float, optional
@@ -205,7 +205,7 @@ def drop_test(
     dampers, springs : (front, rear) pair of Damper / Spring, or None, optional
         Nonlinear shocks (:mod:`bajanb.shocks`); None keeps Table 2's linear ones.
     gravity : float, optional
-        m/s^2.
+        m/s^2, > 0 and <= 100.
     method : {"fast", "textbook"}, optional
         As in :func:`bajanb.wheelhop.newmark_contact`.
 

@@ -130,13 +130,13 @@ def car(
     Parameters
     ----------
     stiffness_scale : float, optional
-        Factor on all four suspension springs k2..k5, dimensionless, > 0.
+        Factor on all four suspension springs k2..k5, dimensionless, > 0 and <= 1e3.
     damping_scale : float, optional
-        Factor on all four suspension dampers c2..c5, dimensionless, > 0.
+        Factor on all four suspension dampers c2..c5, dimensionless, > 0 and <= 1e3.
     rear_stiffness_scale : float, optional
-        Extra factor on the rear springs k4, k5 alone (front/rear balance), > 0.
+        Extra factor on the rear springs k4, k5 alone (front/rear balance), > 0 and <= 1e3.
     seat_stiffness_scale : float, optional
-        Factor on the seat cushion stiffness k1, > 0.
+        Factor on the seat cushion stiffness k1, > 0 and <= 1e3.
     params : FullCarParameters, optional
         The car before scaling (Table 2's by default).
 
@@ -498,7 +498,7 @@ def mode_sensitivity(factor=1.25, params=BAJA):
     Parameters
     ----------
     factor : float, optional
-        Slider value (dimensionless, > 0, not 1).
+        Slider value (dimensionless, > 0 and <= 1e3, not 1).
     params : FullCarParameters, optional
         The base car.
 

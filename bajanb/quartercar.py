@@ -136,6 +136,10 @@ class QuarterCarParameters:
         road are infinite).
     tire_stiffness : float
         k_t, N/m.
+
+    Each field must be a real number (Python or numpy; not a bool, complex or str) > 0 and
+    at most :data:`PARAMETER_RANGES` of its kind (1e6 kg, 1e9 N/m, 1e7 N s/m); it is stored
+    as a float.
     """
 
     sprung_mass: float
@@ -292,7 +296,7 @@ def road_velocity_psd(road_class, speed):
     road_class : str or float
         ISO 8608 class "A".."H", or Gd(n0) in m^3.
     speed : float
-        Vehicle speed v in m/s, > 0.
+        Vehicle speed v in m/s, > 0 and at most :data:`MAX_SPEED` (1000 m/s).
 
     Returns
     -------

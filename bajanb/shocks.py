@@ -132,7 +132,7 @@ class Damper(_PiecewiseLinear):
 
     @classmethod
     def linear(cls, damping, motion_ratio=1.0):
-        """A linear damper F = c w, c = `damping` in N s/m (at the shock)."""
+        """A linear damper F = c w, c = `damping` in N s/m (at the shock), 0 to 1e7."""
         damping = _real("damping", damping, 0.0, 1e7, unit="N s/m")
         return cls([-1.0, 0.0, 1.0], [-damping, 0.0, damping], motion_ratio)
 
@@ -155,9 +155,9 @@ class Damper(_PiecewiseLinear):
         Parameters
         ----------
         bump, rebound : float
-            Low-speed damping in bump and in rebound, N s/m, >= 0.
+            Low-speed damping in bump and in rebound, N s/m, 0 to 1e7.
         knee : float or None, optional
-            Shaft speed of the knee in m/s, > 0 (the same in bump and rebound);
+            Shaft speed of the knee in m/s, > 0 and <= 100 (the same in bump and rebound);
             None for no knee (then the high-speed rates are ignored).
         high_speed_bump, high_speed_rebound : float or None, optional
             Damping past the knee, N s/m, >= 0; None keeps the low-speed rate.
@@ -302,7 +302,7 @@ class Spring(_PiecewiseLinear):
 
     @classmethod
     def linear(cls, stiffness, motion_ratio=1.0):
-        """A linear spring F = k x, k = `stiffness` in N/m (at the spring), > 0."""
+        """A linear spring F = k x, k = `stiffness` in N/m (at the spring), > 0 and <= 1e9."""
         stiffness = _real("stiffness", stiffness, 0.0, 1e9, above=True, unit="N/m")
         return cls([0.0, 1.0], [0.0, stiffness], motion_ratio)
 
