@@ -344,7 +344,12 @@ def _count(name, value, low=1):
 
 def _dofs(name, value, n):
     """Indices of DoF: a 1-D array of whole numbers in [0, n)."""
-    dofs = np.atleast_1d(np.asarray(value) if not isinstance(value, str) else np.array([value]))
+    try:
+        dofs = np.atleast_1d(np.asarray(value))
+    except ValueError:
+        raise ValueError(
+            f"{name} must be a 1-D sequence of DoF indices, got {value!r:.60}"
+        ) from None
     if dofs.dtype.kind not in "iu":
         raise TypeError(f"{name} must hold whole numbers (DoF indices), got dtype {dofs.dtype}")
     if dofs.ndim != 1 or np.any(dofs < 0) or np.any(dofs >= n):
