@@ -251,7 +251,7 @@ class Damper(_PiecewiseLinear):
 
     def force(self, velocity):
         """Damper force in N at shaft velocities `velocity` (m/s, bump positive)."""
-        return self(velocity)
+        return self(_array("velocity", velocity))
 
     def bump_rebound_ratio(self, speed):
         """|F(-speed)| / F(speed): rebound over bump force at one shaft speed (m/s, > 0)."""
@@ -318,11 +318,11 @@ class Spring(_PiecewiseLinear):
 
     def force(self, travel):
         """Spring force in N at travels `travel` (m, compression from free length)."""
-        return self(travel)
+        return self(_array("travel", travel))
 
     def stiffness(self, travel):
         """Tangent stiffness dF/dx in N/m at `travel` (m)."""
-        return self.tangent(travel)
+        return self.tangent(_array("travel", travel))
 
     def travel_at(self, force):
         """Travel in m at which the spring carries `force` (N): the inverse table."""

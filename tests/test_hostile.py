@@ -5,11 +5,13 @@ message names the offending argument.
 """
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
 import scipy.linalg
 
+import bajanb as bb
 from bajanb.comfort import (
     crest_factor,
     health_guidance,
@@ -570,3 +572,17 @@ def test_a_log_no_car_fits_is_a_convergence_error_and_a_value_error():
     with pytest.raises(ConvergenceError, match="check road, speed") as caught:
         identify_suspension(log, 3.0, "D", segment=5.0, bins_per_decade=10)
     assert isinstance(caught.value, ValueError)
+
+
+@pytest.mark.parametrize("bad", [math.nan, "0.5", True, 1j, None])
+def test_shock_curves_check_the_velocity_or_travel_they_are_read_at(bad):
+    damper, spring = bb.Damper.linear(1500.0), bb.Spring.linear(2e4)
+    for read, name in (
+        (damper.force, "velocity"),
+        (spring.force, "travel"),
+        (spring.stiffness, "travel"),
+    ):
+        with pytest.raises((TypeError, ValueError), match=name):
+            read(bad)
+    assert damper.force(np.float32(0.5)) == pytest.approx(750.0)
+    assert spring.force(np.int64(1)) == pytest.approx(2e4)
