@@ -11,7 +11,10 @@ Modules, one physical concept each: :mod:`bajanb.road` (ISO 8608 road, Eqs. 1-6)
 :mod:`bajanb.explorer` and :mod:`bajanb.plots` (the notebooks' figures), :mod:`bajanb.paper`
 (the paper's printed tables), :mod:`bajanb.exercises` (checks for the exercises),
 :mod:`bajanb.obstacles` (jumps, logs, steps and tire enveloping), :mod:`bajanb.shocks`
-(nonlinear dampers and springs), :mod:`bajanb.droptest` (the drop test).
+(nonlinear dampers and springs), :mod:`bajanb.droptest` (the drop test), :mod:`bajanb.logs`,
+:mod:`bajanb.roughness`, :mod:`bajanb.identification` and :mod:`bajanb.setup_optimisation`
+(from a logged run to the road class, the car's parameters and a setup; :mod:`bajanb.measured`
+re-exports them).
 
 Every submodule is imported here, so ``bajanb.<module>`` is always that module; no name
 re-exported below is also the name of a module.
@@ -26,7 +29,9 @@ from . import (  # noqa: F401  (bajanb.<module> is always that module)
     exercises,
     explorer,
     fullcar,
+    identification,
     integration,
+    logs,
     measured,
     modal,
     obstacles,
@@ -35,6 +40,8 @@ from . import (  # noqa: F401  (bajanb.<module> is always that module)
     progress,
     quartercar,
     road,
+    roughness,
+    setup_optimisation,
     shocks,
     simulation,
     spectral,
