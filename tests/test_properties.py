@@ -483,6 +483,7 @@ def test_every_public_function_of_the_core_modules_is_exercised():
     }
     modules = (road, fullcar, modal, integration, comfort, spectral)
     modules += (wheelhop, design, explorer, measured, obstacles, shocks, droptest, quartercar)
+    modules += (bajanb.logs, bajanb.roughness, bajanb.identification, bajanb.setup_optimisation)
     for module in modules:
         for name, value in vars(module).items():
             if name.startswith("_") or not inspect.isfunction(value):
