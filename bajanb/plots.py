@@ -5,11 +5,79 @@ Plotting only: every number drawn here comes from the other modules.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from .fullcar import BAJA, DOF_NAMES
+from .fullcar import BAJA, DOF_NAMES, _check_params
+from .road import _array, _real
 
 _SLANT = np.array([0.45, 0.30])  # oblique projection of the y axis (left = up-right)
+
+
+# Argument checks: the common _real/_array of bajanb.road, and these few for the drawings.
+
+MAX_HEIGHT = 1e3
+"""Largest displacement, road height or drawn height (after `exaggeration`) a drawing
+takes, in m (or rad): beyond it the picture is no longer of a car."""
+
+MAX_FRAMES = 100_000
+"""Most frames (or phases) an animation may hold."""
+
+
+def _integer(name, value, low, high):
+    """`value` as an int, if it is a Python or numpy integer (not a bool) in [low, high]."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise TypeError(f"{name} must be an integer, got {type(value).__name__} {value!r:.50}")
+    if not low <= value <= high:
+        raise ValueError(f"{name} must be an integer in [{low}, {high}], got {value!r}")
+    return int(value)
+
+
+def _heights(name, value, shape, scale=1.0):
+    """`value` as a float array of `shape`, finite, with |scale * value| <= MAX_HEIGHT."""
+    value = _array(name, value, shape=shape)
+    if value.size and scale * np.abs(value).max() > MAX_HEIGHT:
+        raise ValueError(
+            f"{name} (times exaggeration {scale:g}) must lie within +-{MAX_HEIGHT:g} m "
+            f"(or rad) to be drawn, got {np.abs(value).max():.3g}"
+        )
+    return value
+
+
+def _exaggeration(value):
+    return _real("exaggeration", value, 0.0, MAX_HEIGHT, above=True)
+
+
+def _ylim(ylim):
+    """None, or (low, high) in m, finite with low < high."""
+    if ylim is None:
+        return None
+    if isinstance(ylim, (str, bytes)) or not hasattr(ylim, "__len__") or len(ylim) != 2:
+        raise TypeError(f"ylim must be a pair (low, high) in m or None, got {ylim!r:.60}")
+    low = _real("ylim[0] (low)", ylim[0], -MAX_HEIGHT, MAX_HEIGHT, unit="m")
+    high = _real("ylim[1] (high)", ylim[1], -MAX_HEIGHT, MAX_HEIGHT, unit="m")
+    if not low < high:
+        raise ValueError(f"ylim must be (low, high) with low < high, got {ylim!r}")
+    return low, high
+
+
+def _modes(frequencies, shapes):
+    """frequencies (n,) in Hz, >= 0, and shapes (8, n), not all zero, 1 <= n <= 64."""
+    shapes = _array("shapes", shapes, shape=(len(DOF_NAMES), "n"))
+    count = shapes.shape[1]
+    if not 1 <= count <= 64:
+        raise ValueError(f"shapes must hold 1 to 64 modes as columns, got {count}")
+    frequencies = _array("frequencies", frequencies, shape=(count,), low=0.0)
+    return frequencies, shapes
+
+
+def _result(result):
+    from .simulation import SimulationResult
+
+    if not isinstance(result, SimulationResult):
+        raise TypeError(f"result must be a SimulationResult, got {type(result).__name__}")
+    return result
 
 
 def _project(x, y, z):
@@ -58,7 +126,9 @@ def draw_full_car(ax=None, params=BAJA):
     Parameters
     ----------
     ax : matplotlib Axes, optional
+        Drawn into; a new figure if None.
     params : FullCarParameters, optional
+        Its corner and seat positions (m) place the drawing.
 
     Returns
     -------
@@ -67,6 +137,7 @@ def draw_full_car(ax=None, params=BAJA):
     import matplotlib.pyplot as plt
     from matplotlib.patches import Polygon, Rectangle
 
+    _check_params(params)
     if ax is None:
         _, ax = plt.subplots(figsize=(9, 6))
     ground, wheel_h, body_h = 0.0, 0.45, 1.0
@@ -165,22 +236,40 @@ def plot_mode_shapes(frequencies, shapes, axes=None):
 
     Parameters
     ----------
-    frequencies : ndarray, shape (8,)
-        Hz.
-    shapes : ndarray, shape (8, 8)
-        Unit-norm columns.
+    frequencies : array_like, shape (n,)
+        Natural frequencies in Hz, >= 0.
+    shapes : array_like, shape (8, n)
+        Mode shapes as columns (unit-norm for Table 5), m and rad; 1 <= n <= 64.
+    axes : array of matplotlib Axes, optional
+        One panel per mode drawn, at most n of them; if None, a new figure with
+        n panels, four to a row (2 x 4 for the car's 8 modes).
 
     Returns
     -------
-    ndarray of matplotlib Axes, shape (2, 4)
+    ndarray of matplotlib Axes
+        The panels, shape (2, 4) for 8 modes and ``axes=None``.
     """
     import matplotlib.pyplot as plt
 
+    frequencies, shapes = _modes(frequencies, shapes)
+    count = shapes.shape[1]
     if axes is None:
-        _, axes = plt.subplots(2, 4, figsize=(12, 5), sharey=True)
+        rows, columns = math.ceil(count / 4), min(count, 4)
+        _, axes = plt.subplots(
+            rows, columns, figsize=(3 * columns, 2.5 * rows), sharey=True, squeeze=False
+        )
+        for ax in axes.ravel()[count:]:  # a last row not full
+            ax.set_visible(False)
+        panels = axes.ravel()[:count]
+    else:
+        panels = np.ravel(axes)
+        if panels.size > count:
+            raise ValueError(
+                f"axes has {panels.size} panels, more than the {count} modes in shapes"
+            )
     short = ["seat", "body", "pitch", "roll", "FR", "FL", "RL", "RR"]
     colors = ["tab:orange", "tab:blue", "tab:green", "tab:purple"] + ["0.5"] * 4
-    for j, ax in enumerate(np.ravel(axes)):
+    for j, ax in enumerate(panels):
         ax.bar(range(len(DOF_NAMES)), shapes[:, j], color=colors)
         ax.axhline(0, color="k", lw=0.6)
         ax.set_xticks(range(len(DOF_NAMES)), short, rotation=90, fontsize=8)
@@ -212,12 +301,14 @@ def car_geometry(u, road, params=BAJA, exaggeration=1.0):
     Parameters
     ----------
     u : array_like, shape (8,)
-        DoF displacements (order of :func:`bajanb.fullcar.matrices`), m and rad.
+        DoF displacements (order of :func:`bajanb.fullcar.matrices`), m and rad; finite,
+        and within ``MAX_HEIGHT`` once scaled by `exaggeration`.
     road : array_like, shape (4,)
-        Road inputs FR, FL, RL, RR in m.
+        Road inputs FR, FL, RL, RR in m; as `u`.
     params : FullCarParameters, optional
+        Its corner and seat positions in m.
     exaggeration : float, optional
-        Scale on every displacement (1 = true size), dimensionless.
+        Scale on every displacement (1 = true size), dimensionless, in (0, ``MAX_HEIGHT``].
 
     Returns
     -------
@@ -235,12 +326,10 @@ def car_geometry(u, road, params=BAJA, exaggeration=1.0):
     >>> np.round(g["body_corner"] - BODY_HEIGHT, 12).tolist()
     [0.01, 0.01, 0.01, 0.01]
     """
-    u = np.asarray(u, dtype=float)
-    road = np.asarray(road, dtype=float)
-    if u.shape != (8,):
-        raise ValueError(f"u must have shape (8,) (the 8 DoF), got {u.shape}")
-    if road.shape != (4,):
-        raise ValueError(f"road must have shape (4,) (FR, FL, RL, RR), got {road.shape}")
+    _check_params(params)
+    exaggeration = _exaggeration(exaggeration)
+    u = _heights("u (the 8 DoF)", u, (8,), exaggeration)
+    road = _heights("road (FR, FL, RL, RR)", road, (4,), exaggeration)
     x, y = np.array(params.corner_positions).T
     scaled = exaggeration * u
 
@@ -292,19 +381,21 @@ def draw_car(
     Parameters
     ----------
     u : array_like, shape (8,)
-        DoF displacements, m and rad.
+        DoF displacements, m and rad (as in :func:`car_geometry`).
     road : array_like, shape (4,)
         Road inputs FR, FL, RL, RR in m.
     params : FullCarParameters, optional
     axes : (Axes, Axes), optional
         Side and rear view; a new figure if None.
     exaggeration : float, optional
-        Scale on every displacement, dimensionless.
-    road_line : (ndarray, ndarray), optional
+        Scale on every displacement, dimensionless, in (0, ``MAX_HEIGHT``].
+    road_line : (array_like, array_like), optional
         x (m, forward of the centre of mass) and height (m, unscaled) of the right
-        track, drawn in the side view; else a line through the two contact points.
+        track, each of shape (P,) with P >= 2, drawn in the side view; else a line
+        through the two contact points.
     ylim : (float, float), optional
-        Height limits in m of both views (fixed limits keep an animation still).
+        Height limits (low < high) in m of both views (fixed limits keep an
+        animation still).
     title : str, optional
 
     Returns
@@ -317,6 +408,22 @@ def draw_car(
     from matplotlib.patches import Circle, Rectangle
 
     g = car_geometry(u, road, params, exaggeration)
+    exaggeration = _exaggeration(exaggeration)
+    if road_line is not None:
+        if (
+            isinstance(road_line, (str, bytes))
+            or not hasattr(road_line, "__len__")
+            or len(road_line) != 2
+        ):
+            raise TypeError(f"road_line must be a pair (x, height) or None, got {road_line!r:.60}")
+        road_x = _heights("road_line[0] (x)", road_line[0], ("P",))
+        road_z = _heights("road_line[1] (height)", road_line[1], road_x.shape, exaggeration)
+        if road_x.size < 2:
+            raise ValueError(f"road_line must hold at least 2 points, got {road_x.size}")
+        road_z = exaggeration * road_z
+    ylim = _ylim(ylim)
+    if title is not None and not isinstance(title, str):
+        raise TypeError(f"title must be a str or None, got {type(title).__name__}")
     side, rear = _car_axes(axes)
     artists = {"figure": side.figure, "side": side, "rear": rear, "geometry": g}
     right_side, rear_axle = (0, 3), (2, 3)  # FR, RR seen from the right; RL, RR from behind
@@ -324,9 +431,6 @@ def draw_car(
     if road_line is None:  # flat ahead of and behind the tires, straight between them
         road_x = g["x"][[3, 3, 0, 0]] + np.array([-0.6, 0.0, 0.0, 0.6])
         road_z = g["road"][[3, 3, 0, 0]]
-    else:
-        road_x = np.asarray(road_line[0], dtype=float)
-        road_z = exaggeration * np.asarray(road_line[1], dtype=float)
     (artists["side_road"],) = side.plot(road_x, road_z, color="tab:brown", lw=1.5)
     wheels = []
     for j in right_side:
@@ -402,7 +506,7 @@ def simulation_frame(result, i, axes=None, exaggeration=1.0, ylim=None):
     ----------
     result : SimulationResult
     i : int
-        Time index, 0 <= i < len(result.t).
+        Time index, 0 <= i < len(result.t) (Python or numpy integer).
     axes, exaggeration, ylim
         As in :func:`draw_car`; if `ylim` is None the view follows the mean road
         height under the four tires (the camera rides along with the car).
@@ -412,9 +516,10 @@ def simulation_frame(result, i, axes=None, exaggeration=1.0, ylim=None):
     dict
         As :func:`draw_car`.
     """
-    count = len(result.t)
-    if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= i < count:
-        raise ValueError(f"i must be an integer time index in [0, {count}), got {i!r}")
+    count = len(_result(result).t)
+    i = _integer("i", i, 0, count - 1)
+    exaggeration = _exaggeration(exaggeration)
+    ylim = _ylim(ylim)
     p = result.params
     axles = [-p.rear_axle_distance, p.front_axle_distance]
     x = np.union1d(np.linspace(axles[0] - 1.5, axles[1] + 1.5, 160), axles)
@@ -435,24 +540,29 @@ def mode_shape_frame(shape, phase, params=BAJA, axes=None, amplitude=0.1, freque
     Parameters
     ----------
     shape : array_like, shape (8,)
-        Mode shape (a column of :attr:`bajanb.modal.Modes.shapes`).
+        Mode shape (a column of :attr:`bajanb.modal.Modes.shapes`), finite, not all zero.
     phase : float
-        rad.
+        Phase of the cycle in rad, finite.
     params : FullCarParameters, optional
     axes : (Axes, Axes), optional
     amplitude : float, optional
-        Largest displacement drawn, m (or rad).
+        Largest displacement drawn, m (or rad), in (0, 10].
     frequency : float, optional
-        Hz, for the title.
+        Natural frequency in Hz (>= 0), for the title.
 
     Returns
     -------
     dict
         As :func:`draw_car`.
     """
-    shape = np.asarray(shape, dtype=float)
-    if shape.shape != (8,) or not np.any(shape):
-        raise ValueError(f"shape must be a non-zero array of shape (8,), got {shape.shape}")
+    shape = _array("shape", shape, shape=(8,))
+    if not np.any(shape):
+        raise ValueError("shape must not be all zero (it is scaled by its largest entry)")
+    phase = _real("phase", phase, unit="rad")
+    _check_params(params)
+    amplitude = _real("amplitude", amplitude, 0.0, 10.0, above=True, unit="m")
+    if frequency is not None:
+        frequency = _real("frequency", frequency, 0.0, unit="Hz")
     u = amplitude * shape / np.abs(shape).max() * np.cos(phase)
     title = "mode shape" + (f", {frequency:.3f} Hz" if frequency is not None else "")
     ylim = (-amplitude - 0.05, BODY_HEIGHT + SEAT_HEIGHT + amplitude + 0.2)
@@ -468,10 +578,10 @@ def animate(draw_frame, frames, interval_ms=150, description="frame", **controls
         ``draw_frame(i, **values)`` draws frame `i` (0 <= i < `frames`) and returns a
         matplotlib Figure (the same one each time, so that nothing piles up).
     frames : int
-        Number of frames.
+        Number of frames, 1 to ``MAX_FRAMES``.
     interval_ms : int, optional
-        Time between frames while playing, ms (each frame is drawn by the kernel and
-        sent as a PNG, about 0.1 s; a shorter interval only queues frames).
+        Time between frames while playing, ms, 1 to 60000 (each frame is drawn by the
+        kernel and sent as a PNG, about 0.1 s; a shorter interval only queues frames).
     description : str, optional
         The slider's label.
     **controls : ipywidgets widgets
@@ -486,8 +596,12 @@ def animate(draw_frame, frames, interval_ms=150, description="frame", **controls
     import ipywidgets as widgets
     from IPython.display import display
 
-    if isinstance(frames, bool) or not isinstance(frames, (int, np.integer)) or frames < 1:
-        raise ValueError(f"frames must be a positive integer, got {frames!r}")
+    if not callable(draw_frame):
+        raise TypeError(f"draw_frame must be callable, got {type(draw_frame).__name__}")
+    frames = _integer("frames", frames, 1, MAX_FRAMES)
+    interval_ms = _integer("interval_ms", interval_ms, 1, 60_000)
+    if not isinstance(description, str):
+        raise TypeError(f"description must be a str, got {type(description).__name__}")
     play = widgets.Play(min=0, max=frames - 1, step=1, value=0, interval=interval_ms)
     slider = widgets.IntSlider(min=0, max=frames - 1, value=0, description=description)
     widgets.jslink((play, "value"), (slider, "value"))
@@ -523,18 +637,27 @@ def animate_simulation(result, step=25, exaggeration=1.0, interval_ms=150):
     ----------
     result : SimulationResult
     step : int, optional
-        Samples between frames (25 at dt = 1 ms: 40 frames per simulated second, played
-        at one frame per `interval_ms`, i.e. in slow motion).
+        Samples between frames, >= 1 (25 at dt = 1 ms: 40 frames per simulated second,
+        played at one frame per `interval_ms`, i.e. in slow motion); at most
+        ``MAX_FRAMES`` frames.
     exaggeration : float, optional
+        Scale on every displacement, dimensionless, in (0, ``MAX_HEIGHT``].
     interval_ms : int, optional
+        Time between frames while playing, ms, 1 to 60000.
 
     Returns
     -------
     ipywidgets.VBox
         See :func:`animate`.
     """
+    samples = len(_result(result).t)
+    step = _integer("step", step, 1, 2**63 - 1)
+    frames = (samples - 1) // step + 1
+    if frames > MAX_FRAMES:
+        raise ValueError(f"step = {step} gives {frames} frames, more than {MAX_FRAMES}")
+    exaggeration = _exaggeration(exaggeration)
+    interval_ms = _integer("interval_ms", interval_ms, 1, 60_000)
     axes = _still_figure()
-    frames = (len(result.t) - 1) // step + 1
 
     def draw(i):
         return simulation_frame(result, i * step, axes, exaggeration)["figure"]
@@ -547,16 +670,17 @@ def animate_modes(frequencies, shapes, params=BAJA, phases=24, amplitude=0.1, in
 
     Parameters
     ----------
-    frequencies : ndarray, shape (n,)
-        Hz.
-    shapes : ndarray, shape (8, n)
-        Mode shapes as columns.
+    frequencies : array_like, shape (n,)
+        Natural frequencies in Hz, >= 0.
+    shapes : array_like, shape (8, n)
+        Mode shapes as columns, none all zero; 1 <= n <= 64.
     params : FullCarParameters, optional
     phases : int, optional
-        Frames per cycle.
+        Frames per cycle, 1 to ``MAX_FRAMES``.
     amplitude : float, optional
-        m (or rad).
+        Largest displacement drawn, m (or rad), in (0, 10].
     interval_ms : int, optional
+        Time between frames while playing, ms, 1 to 60000.
 
     Returns
     -------
@@ -565,8 +689,15 @@ def animate_modes(frequencies, shapes, params=BAJA, phases=24, amplitude=0.1, in
     """
     import ipywidgets as widgets
 
+    frequencies, shapes = _modes(frequencies, shapes)
+    if not np.all(np.any(shapes, axis=0)):
+        raise ValueError("shapes must not hold an all-zero column (each is scaled by its largest)")
+    _check_params(params)
+    phases = _integer("phases", phases, 1, MAX_FRAMES)
+    amplitude = _real("amplitude", amplitude, 0.0, 10.0, above=True, unit="m")
+    interval_ms = _integer("interval_ms", interval_ms, 1, 60_000)
     axes = _still_figure()
-    count = np.asarray(shapes).shape[1]
+    count = shapes.shape[1]
     mode = widgets.IntSlider(min=1, max=count, value=1, description="mode")
 
     def draw(i, mode):
