@@ -29,6 +29,18 @@ from .road import (
     spatial_lines,
 )
 
+MAX_TIME = 1e10
+"""Latest time in s that :func:`position` and :func:`course_wheel_inputs` read (317 years;
+beyond it the distance travelled loses the precision of the road grid)."""
+
+MAX_DISTANCE = 1e13
+"""Largest distance in m, either way, that :func:`section_at` reads (as ``MAX_TIME`` at
+1 km/s)."""
+
+MAX_WHEELBASE = 20.0
+"""Longest wheelbase in m :func:`course_wheel_inputs` takes (twice the longest axle distance
+of :data:`bajanb.fullcar.PARAMETER_RANGES`)."""
+
 
 @dataclass(frozen=True)
 class Section:
@@ -306,7 +318,7 @@ def position(course, t):
     course : Course
         The lap, driven section after section at each section's speed.
     t : array_like, shape (T,)
-        Times from the start of the first lap in s, >= 0.
+        Times from the start of the first lap in s, 0 <= t <= ``MAX_TIME``.
 
     Returns
     -------
@@ -317,7 +329,9 @@ def position(course, t):
     """
     if not isinstance(course, Course):
         raise TypeError(f"course must be a Course, got {type(course).__name__}")
-    t = _array("t", t)
+    t = _array("t", t, low=0.0)
+    if t.size and t.max() > MAX_TIME:
+        raise ValueError(f"t must be <= MAX_TIME = {MAX_TIME:g} s, got {t.max()!r}")
     durations = np.array([s.length / s.speed for s in course.sections])
     starts = np.concatenate([[0.0], np.cumsum(durations)[:-1]])
     offsets = np.concatenate([[0.0], np.cumsum([s.length for s in course.sections])[:-1]])
@@ -352,10 +366,10 @@ def course_wheel_inputs(road, t, wheelbase):
     Parameters
     ----------
     road : CourseRoad
-    t : ndarray, shape (T,)
-        s.
+    t : array_like, shape (T,)
+        Times from the start of the first lap in s, 0 <= t <= ``MAX_TIME``.
     wheelbase : float
-        m.
+        Axle-to-axle distance in m, in (0, ``MAX_WHEELBASE``].
 
     Returns
     -------
@@ -367,7 +381,7 @@ def course_wheel_inputs(road, t, wheelbase):
     if not isinstance(road, CourseRoad):
         raise TypeError(f"road must be a CourseRoad, got {type(road).__name__}")
     t = _array("t", t, shape=("T",))
-    wheelbase = _real("wheelbase", wheelbase, 0.0, above=True, unit="m")
+    wheelbase = _real("wheelbase", wheelbase, 0.0, MAX_WHEELBASE, above=True, unit="m")
     x, speed = position(road.course, t)
     front, front_slope = _hermite(road, x)
     rear, rear_slope = _hermite(road, x - wheelbase)  # the car is rigid: one speed
@@ -385,7 +399,7 @@ def section_at(course, x):
     course : Course
         The lap.
     x : array_like, shape (T,)
-        Distance along the course in m (laps repeat).
+        Distance along the course in m (laps repeat), within +-``MAX_DISTANCE``.
 
     Returns
     -------
@@ -395,7 +409,9 @@ def section_at(course, x):
     if not isinstance(course, Course):
         raise TypeError(f"course must be a Course, got {type(course).__name__}")
     x = _array("x", x)
+    if x.size and np.abs(x).max() > MAX_DISTANCE:
+        raise ValueError(f"x must lie within +-MAX_DISTANCE = {MAX_DISTANCE:g} m")
     ends = np.cumsum([s.length for s in course.sections])
-    return np.searchsorted(ends, np.asarray(x) % course.lap_length, side="right").clip(
+    return np.searchsorted(ends, x % course.lap_length, side="right").clip(
         0, len(course.sections) - 1
     )
