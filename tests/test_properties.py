@@ -10,9 +10,12 @@ max_examples and drop derandomize (500 random examples per function pass).
 """
 
 import dataclasses
+import functools
 import inspect
 import math
 
+import ipywidgets  # noqa: F401  (imported here: it raises the recursion limit, which
+import matplotlib  # hypothesis warns of when it happens inside a run)
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -31,6 +34,7 @@ from bajanb import (
     measured,
     modal,
     obstacles,
+    plots,
     quartercar,
     road,
     shocks,
@@ -52,6 +56,8 @@ MTVV_STATE = comfort.mtvv_state(10.0, 1.0)
 LOG = measured.synthetic_log(duration=60.0, fs=50.0, seed=0)
 METRICS = design.ride_metrics("C", 10.0)
 BUMP = obstacles.Bump(0.1, 1.0, position=5.0)
+RUN = simulation.simulate("C", 10.0, duration=0.2, dt=0.005, seed=0)
+FREQUENCIES, SHAPES = modal.modal_analysis(*fullcar.matrices()[::2])
 
 HOSTILE_SCALARS = [
     0,
@@ -285,7 +291,70 @@ CASES = [
         dict(params=quartercar.BAJA_FRONT, road_class="C", speed=10.0),
     ),
     (quartercar.optimum_damping, dict(params=quartercar.BAJA_REAR)),
+    (course.Course, dict(sections=LAP.sections, transition=1.0)),
+    (course.position, dict(course=LAP, t=[0.0, 3.0, 20.0])),
+    (course.section_at, dict(course=LAP, x=[0.0, 60.0, 1e3])),
 ]
+
+
+def closing(function):
+    """`function`, closing every figure after each call (the drawings' memory stays low)."""
+
+    @functools.wraps(function)
+    def call(**kwargs):
+        import matplotlib.pyplot as plt
+
+        try:
+            return function(**kwargs)
+        finally:
+            plt.close("all")
+
+    return call
+
+
+def no_drawing(i):
+    """A draw_frame for animate that draws nothing."""
+
+
+PLOT_CASES = [  # matplotlib objects (ax, axes) are passed through, not checked
+    (plots.draw_full_car, dict(params=BAJA)),
+    (plots.plot_mode_shapes, dict(frequencies=FREQUENCIES, shapes=SHAPES)),
+    (
+        plots.car_geometry,
+        dict(u=np.full(8, 0.01), road=np.zeros(4), params=BAJA, exaggeration=2.0),
+    ),
+    (
+        plots.draw_car,
+        dict(
+            u=np.full(8, 0.01),
+            road=np.zeros(4),
+            params=BAJA,
+            exaggeration=2.0,
+            road_line=(np.array([-1.5, 0.0, 1.5]), np.zeros(3)),
+            ylim=(-0.5, 1.5),
+            title="t",
+        ),
+    ),
+    (plots.simulation_frame, dict(result=RUN, i=10, exaggeration=2.0, ylim=(-0.5, 1.5))),
+    (
+        plots.mode_shape_frame,
+        dict(shape=SHAPES[:, 0], phase=0.3, params=BAJA, amplitude=0.1, frequency=1.5),
+    ),
+    (plots.animate, dict(draw_frame=no_drawing, frames=3, interval_ms=100, description="f")),
+    (plots.animate_simulation, dict(result=RUN, step=20, exaggeration=1.0, interval_ms=100)),
+    (
+        plots.animate_modes,
+        dict(
+            frequencies=FREQUENCIES,
+            shapes=SHAPES,
+            params=BAJA,
+            phases=4,
+            amplitude=0.1,
+            interval_ms=100,
+        ),
+    ),
+]
+PLOT_CASES = [(closing(function), legal) for function, legal in PLOT_CASES]
 SLOW_CASES = [
     (
         simulation.simulate,
@@ -430,6 +499,27 @@ def test_slow_entry_points_are_finite_or_a_named_error(function, legal):
     run()
 
 
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
+@pytest.mark.parametrize(
+    "function, legal", PLOT_CASES, ids=[f"{f.__module__}.{f.__qualname__}" for f, _ in PLOT_CASES]
+)
+def test_drawings_are_finite_or_a_named_error(function, legal):
+    matplotlib.use("Agg")  # no window; every figure is closed after its call
+
+    @settings(
+        max_examples=20,
+        deadline=None,
+        suppress_health_check=[HealthCheck.too_slow],
+        database=None,
+        derandomize=True,
+    )
+    @given(arguments(**legal))
+    def run(kwargs):
+        call_and_judge(function, kwargs)
+
+    run()
+
+
 def test_legal_scales_of_the_car_give_finite_results():
     """Random legal cars (each field scaled by up to 1e3 either way, within its range)."""
     names = [f.name for f in dataclasses.fields(BAJA) if not f.name.startswith("seat_")]
@@ -454,9 +544,10 @@ def test_legal_scales_of_the_car_give_finite_results():
 
 def test_every_public_function_of_the_core_modules_is_exercised():
     """A new public function of road, fullcar, modal, integration, comfort or spectral, or of
-    wheelhop, design, explorer, measured, obstacles, shocks, droptest or quartercar, must be
-    added to CASES or SLOW_CASES (or listed here as not taking user numbers)."""
-    covered = {f for f, _ in CASES + SLOW_CASES}
+    wheelhop, design, explorer, measured, obstacles, shocks, droptest, quartercar, course or
+    plots, must be added to CASES, SLOW_CASES or PLOT_CASES (or listed here as not taking user
+    numbers)."""
+    covered = {getattr(f, "__wrapped__", f) for f, _ in CASES + SLOW_CASES + PLOT_CASES}
     not_numeric = {
         road.road_lines,  # same checks as road_profile (road_profile calls it)
         road.road_profile_sum_of_cosines,  # same checks as road_profile
@@ -483,6 +574,7 @@ def test_every_public_function_of_the_core_modules_is_exercised():
     }
     modules = (road, fullcar, modal, integration, comfort, spectral)
     modules += (wheelhop, design, explorer, measured, obstacles, shocks, droptest, quartercar)
+    modules += (course, plots)
     for module in modules:
         for name, value in vars(module).items():
             if name.startswith("_") or not inspect.isfunction(value):
