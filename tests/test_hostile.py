@@ -586,3 +586,120 @@ def test_shock_curves_check_the_velocity_or_travel_they_are_read_at(bad):
             read(bad)
     assert damper.force(np.float32(0.5)) == pytest.approx(750.0)
     assert spring.force(np.int64(1)) == pytest.approx(2e4)
+
+
+def _drawing_refusals():
+    """The drawings of bajanb.plots and the course readers (issue 16, last part)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from bajanb import course, plots
+
+    lap = Course((Section("a", "C", 50.0, 10.0),))
+    lap_road = course.course_road(lap)
+    M, _, K = matrices()
+    frequencies, shapes = modal_analysis(M, K)
+    zeros8, zeros4 = np.zeros(8), np.zeros(4)
+    return [
+        (lambda: plots.draw_full_car(params="BAJA"), TypeError, "params must be a FullCar"),
+        (lambda: plots.plot_mode_shapes(frequencies[:3], shapes), ValueError, "frequencies"),
+        (lambda: plots.plot_mode_shapes(frequencies, shapes[:4]), ValueError, "shapes must"),
+        (
+            lambda: plots.plot_mode_shapes(frequencies, shapes.astype(complex)),
+            TypeError,
+            "shapes must hold real",
+        ),
+        (lambda: plots.car_geometry(zeros8, zeros4, exaggeration=True), TypeError, "exaggeration"),
+        (
+            lambda: plots.car_geometry(zeros8, zeros4, exaggeration=math.nan),
+            ValueError,
+            "exaggeration must be finite",
+        ),
+        (lambda: plots.car_geometry(["0"] * 8, zeros4), TypeError, "u .* must hold real"),
+        (lambda: plots.car_geometry(zeros8, [np.nan] * 4), ValueError, "road .* must be finite"),
+        (
+            lambda: plots.car_geometry(np.full(8, 1.0), zeros4, exaggeration=1e3 + 1),
+            ValueError,
+            "exaggeration must be finite and > 0 and <= 1000",
+        ),
+        (
+            lambda: plots.car_geometry(np.full(8, 1e300), zeros4),
+            ValueError,
+            "u .* must lie within",
+        ),
+        (lambda: plots.draw_car(zeros8, zeros4, ylim=(1.0, 0.0)), ValueError, "ylim must be"),
+        (lambda: plots.draw_car(zeros8, zeros4, ylim="ab"), TypeError, "ylim must be a pair"),
+        (lambda: plots.draw_car(zeros8, zeros4, ylim=(0, "1")), TypeError, r"ylim\[1\]"),
+        (
+            lambda: plots.draw_car(zeros8, zeros4, road_line=([0.0, 1.0], [0.0])),
+            ValueError,
+            r"road_line\[1\] \(height\) must have shape \(2,\)",
+        ),
+        (lambda: plots.draw_car(zeros8, zeros4, title=1), TypeError, "title must be"),
+        (
+            lambda: plots.mode_shape_frame(shapes[:, 0], math.inf),
+            ValueError,
+            "phase must be finite",
+        ),
+        (lambda: plots.mode_shape_frame(zeros8, 0.0), ValueError, "shape must not be all zero"),
+        (lambda: plots.mode_shape_frame(shapes[:, 0], 0.0, amplitude=-0.1), ValueError, "ampl"),
+        (lambda: plots.mode_shape_frame(shapes[:, 0], 0.0, frequency="1"), TypeError, "frequ"),
+        (lambda: plots.animate(None, 3), TypeError, "draw_frame must be callable"),
+        (lambda: plots.animate(lambda i: None, 10**9), ValueError, "frames must be"),
+        (lambda: plots.animate(lambda i: None, 3, interval_ms=0.5), TypeError, "interval_ms"),
+        (lambda: plots.animate_simulation("run"), TypeError, "result must be a Simulation"),
+        (lambda: plots.simulation_frame(None, 0), TypeError, "result must be a Simulation"),
+        (
+            lambda: plots.animate_modes(frequencies, shapes, phases=True),
+            TypeError,
+            "phases must be an integer",
+        ),
+        (lambda: plots.animate_modes(frequencies, shapes, phases=0), ValueError, "phases must"),
+        (lambda: plots.animate_modes(frequencies, shapes, amplitude=1j), TypeError, "amplitude"),
+        (lambda: course.position(lap, [1e308]), ValueError, "t must be <= MAX_TIME"),
+        (lambda: course.position(lap, [-1.0]), ValueError, "t must be >= 0"),
+        (lambda: course.position(lap, [True]), TypeError, "t must hold real"),
+        (lambda: course.section_at(lap, [1e300]), ValueError, "x must lie within"),
+        (lambda: course.section_at(lap, ["1"]), TypeError, "x must hold real"),
+        (
+            lambda: course.course_wheel_inputs(lap_road, [0.0], 1e300),
+            ValueError,
+            "wheelbase must be finite and > 0 and <= 20",
+        ),
+        (lambda: course.course_wheel_inputs(lap_road, [1e308], 1.4), ValueError, "t must be"),
+    ]
+
+
+@pytest.mark.parametrize("index", range(len(_drawing_refusals())))
+def test_drawings_and_course_readers_refuse_by_name(index):
+    import matplotlib.pyplot as plt
+
+    call, kind, match = _drawing_refusals()[index]
+    try:
+        with pytest.raises(kind, match=match):
+            call()
+    finally:
+        plt.close("all")
+
+
+def test_drawings_take_numpy_numbers_and_any_number_of_modes():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from bajanb import plots
+
+    M, _, K = matrices()
+    frequencies, shapes = modal_analysis(M, K)
+    try:
+        g = plots.car_geometry(np.zeros(8), np.zeros(4), exaggeration=np.float32(2.0))
+        assert np.all(np.isfinite(g["body_corner"]))
+        art = plots.mode_shape_frame(shapes[:, 1], np.float64(0.0), amplitude=np.int64(1))
+        assert np.abs(art["geometry"]["wheel_centre"] - plots.WHEEL_RADIUS).max() <= 1 + 1e-12
+        assert plots.plot_mode_shapes(frequencies, shapes).shape == (2, 4)  # the notebooks' call
+        assert plots.plot_mode_shapes(frequencies[:3], shapes[:, :3]).size == 3
+        box = plots.animate(lambda i: None, np.int64(3), interval_ms=np.int32(50))
+        assert box.children[0].children[1].max == 2
+    finally:
+        plt.close("all")
