@@ -63,7 +63,7 @@ def _ylim(ylim):
 
 
 def _modes(frequencies, shapes):
-    """frequencies (n,) in Hz, >= 0, and shapes (8, n), not all zero, 1 <= n <= 64."""
+    """frequencies (n,) in Hz, >= 0, and shapes (8, n) with 1 <= n <= 64, all finite reals."""
     shapes = _array("shapes", shapes, shape=(len(DOF_NAMES), "n"))
     count = shapes.shape[1]
     if not 1 <= count <= 64:
