@@ -49,7 +49,7 @@ from .integration import newmark_chunk, newmark_stream, newmark_stream_state
 from .progress import ProgressBar
 from .road import ISO_BAND, _real, roughness_coefficient
 from .shocks import contact_structure
-from .simulation import Validity, _beyond, _validity
+from .simulation import ANGLE_LIMIT, Validity, _angle, _validity
 from .wheelhop import BumpStops, ConvergenceError, newmark_contact
 
 STATIONARY_LAP_MAX = 20_000.0
@@ -419,8 +419,8 @@ def ride_statistics(
         travel = np.maximum(travel, np.abs(u @ rows.T).max(axis=0))
         max_pitch = max(max_pitch, float(np.abs(u[:, 2]).max()))
         max_roll = max(max_roll, float(np.abs(u[:, 3]).max()))
-        beyond += int(np.count_nonzero(_beyond(u)))
-        angle = np.maximum(np.abs(u[:, 2]), np.abs(u[:, 3]))
+        angle = _angle(u)
+        beyond += int(np.count_nonzero(angle > ANGLE_LIMIT))
         np.maximum.at(section_angle, section_at(course, x), angle)
         off += np.sum(off_ground, axis=0)
         weighted, filter_state = weight_chunk(a[:, 0], design, filter_state)

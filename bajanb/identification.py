@@ -28,8 +28,8 @@ import scipy.signal
 
 from .design import scale_suspension
 from .fullcar import BAJA, FullCarParameters
-from .logs import Log, _band, _dof, _positive, _whole
-from .road import roughness_coefficient
+from .logs import Log, _band, _dof, _positive
+from .road import _whole, roughness_coefficient
 from .roughness import (
     LOG_CHANNELS,
     _acceleration_psd,

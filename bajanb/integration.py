@@ -143,10 +143,16 @@ def _check_system(M, C, K, F, dt, u0, v0, beta, gamma):
     F = _array("F", F, shape=("T", n))
     if F.shape[0] < 1:
         raise ValueError(f"F must have shape (T, {n}) with T >= 1, got {F.shape}")
-    dt = _real("dt", dt, 0.0, 1e6, above=True, unit="s")
     initial = []
     for name, value in (("u0", u0), ("v0", v0)):
         initial.append(np.zeros(n) if value is None else _array(name, value, shape=(n,)))
+    dt, beta, gamma = _check_scheme(M, dt, beta, gamma)
+    return M, C, K, F, dt, initial[0], initial[1]
+
+
+def _check_scheme(M, dt, beta, gamma):
+    """dt (s), beta and gamma as floats, if legal and M / (beta dt^2) stays finite."""
+    dt = _real("dt", dt, 0.0, 1e6, above=True, unit="s")
     beta = _real("beta", beta, 0.0, 1e3, above=True)
     gamma = _real("gamma (>= 1/2: no numerical growth)", gamma, 0.5, 1e3)
     with np.errstate(all="ignore"):
@@ -155,7 +161,7 @@ def _check_system(M, C, K, F, dt, u0, v0, beta, gamma):
         raise ValueError(
             f"dt = {dt!r} s is too small for beta = {beta!r}: M / (beta dt^2) overflows"
         )
-    return M, C, K, F, dt, initial[0], initial[1]
+    return dt, beta, gamma
 
 
 def _check_response(*arrays):

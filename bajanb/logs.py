@@ -37,7 +37,7 @@ from .comfort import (
     weight,
 )
 from .fullcar import GRAVITY
-from .road import MAX_SAMPLES, _array, _real
+from .road import MAX_SAMPLES, _array, _real, _whole
 from .simulation import dof_index
 
 UNITS = {
@@ -453,15 +453,6 @@ def _signal(name, x, minimum=16):
 def _positive(name, value, high=math.inf, unit=""):
     """A finite real number > 0 (and <= high) as a float; numpy scalars pass, bools do not."""
     return _real(name, value, 0.0, high, above=True, unit=unit)
-
-
-def _whole(name, value, low, high):
-    """A whole number (Python or numpy int, not a bool) with low <= value <= high, as an int."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
-        raise TypeError(f"{name} must be a whole number, got {type(value).__name__} {value!r:.50}")
-    if not low <= value <= high:
-        raise ValueError(f"{name} must be a whole number from {low} to {high}, got {value!r}")
-    return int(value)
 
 
 def _samples(names, count):

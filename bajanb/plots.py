@@ -10,7 +10,7 @@ import math
 import numpy as np
 
 from .fullcar import BAJA, DOF_NAMES, _check_params
-from .road import _array, _real
+from .road import _array, _real, _whole
 
 _SLANT = np.array([0.45, 0.30])  # oblique projection of the y axis (left = up-right)
 
@@ -23,15 +23,6 @@ takes, in m (or rad): beyond it the picture is no longer of a car."""
 
 MAX_FRAMES = 100_000
 """Most frames (or phases) an animation may hold."""
-
-
-def _integer(name, value, low, high):
-    """`value` as an int, if it is a Python or numpy integer (not a bool) in [low, high]."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
-        raise TypeError(f"{name} must be an integer, got {type(value).__name__} {value!r:.50}")
-    if not low <= value <= high:
-        raise ValueError(f"{name} must be an integer in [{low}, {high}], got {value!r}")
-    return int(value)
 
 
 def _heights(name, value, shape, scale=1.0):
@@ -517,7 +508,7 @@ def simulation_frame(result, i, axes=None, exaggeration=1.0, ylim=None):
         As :func:`draw_car`.
     """
     count = len(_result(result).t)
-    i = _integer("i", i, 0, count - 1)
+    i = _whole("i", i, 0, count - 1)
     exaggeration = _exaggeration(exaggeration)
     ylim = _ylim(ylim)
     p = result.params
@@ -598,8 +589,8 @@ def animate(draw_frame, frames, interval_ms=150, description="frame", **controls
 
     if not callable(draw_frame):
         raise TypeError(f"draw_frame must be callable, got {type(draw_frame).__name__}")
-    frames = _integer("frames", frames, 1, MAX_FRAMES)
-    interval_ms = _integer("interval_ms", interval_ms, 1, 60_000)
+    frames = _whole("frames", frames, 1, MAX_FRAMES)
+    interval_ms = _whole("interval_ms", interval_ms, 1, 60_000)
     if not isinstance(description, str):
         raise TypeError(f"description must be a str, got {type(description).__name__}")
     play = widgets.Play(min=0, max=frames - 1, step=1, value=0, interval=interval_ms)
@@ -651,12 +642,12 @@ def animate_simulation(result, step=25, exaggeration=1.0, interval_ms=150):
         See :func:`animate`.
     """
     samples = len(_result(result).t)
-    step = _integer("step", step, 1, 2**63 - 1)
+    step = _whole("step", step, 1, 2**63 - 1)
     frames = (samples - 1) // step + 1
     if frames > MAX_FRAMES:
         raise ValueError(f"step = {step} gives {frames} frames, more than {MAX_FRAMES}")
     exaggeration = _exaggeration(exaggeration)
-    interval_ms = _integer("interval_ms", interval_ms, 1, 60_000)
+    interval_ms = _whole("interval_ms", interval_ms, 1, 60_000)
     axes = _still_figure()
 
     def draw(i):
@@ -693,9 +684,9 @@ def animate_modes(frequencies, shapes, params=BAJA, phases=24, amplitude=0.1, in
     if not np.all(np.any(shapes, axis=0)):
         raise ValueError("shapes must not hold an all-zero column (each is scaled by its largest)")
     _check_params(params)
-    phases = _integer("phases", phases, 1, MAX_FRAMES)
+    phases = _whole("phases", phases, 1, MAX_FRAMES)
     amplitude = _real("amplitude", amplitude, 0.0, 10.0, above=True, unit="m")
-    interval_ms = _integer("interval_ms", interval_ms, 1, 60_000)
+    interval_ms = _whole("interval_ms", interval_ms, 1, 60_000)
     axes = _still_figure()
     count = shapes.shape[1]
     mode = widgets.IntSlider(min=1, max=count, value=1, description="mode")

@@ -69,6 +69,10 @@ in kg, N/m and N s/m (each must also be > 0): wide, but physical, as
 MAX_SPEED = 1000.0
 """Largest accepted speed in m/s (as :mod:`bajanb.spectral`)."""
 
+MAX_FREQUENCY = 1e9
+"""Largest accepted frequency in Hz: far above any response of a car, and low enough that
+the fourth power of 2 pi f in the transmissibility's determinant cannot overflow."""
+
 
 # Argument checks. The same short block sits in each core module (road, fullcar, modal,
 # integration, comfort) and in quartercar, so that each one can be copied alone; keep the
@@ -324,7 +328,7 @@ def transmissibility(f, params=BAJA_FRONT):
     Parameters
     ----------
     f : array_like, shape (F,)
-        Frequency in Hz, >= 0.
+        Frequency in Hz, 0 <= f <= :data:`MAX_FREQUENCY`.
     params : QuarterCarParameters, optional
         The front corner of Table 2's car by default.
 
@@ -346,6 +350,8 @@ def transmissibility(f, params=BAJA_FRONT):
     f = np.atleast_1d(_array("f", f, low=0.0))
     if f.ndim != 1:
         raise ValueError(f"f must be a 1-D array of frequencies >= 0 Hz, got shape {f.shape}")
+    if np.any(f > MAX_FREQUENCY):
+        raise ValueError(f"f must be at most MAX_FREQUENCY = {MAX_FREQUENCY:g} Hz, got {f.max()!r}")
     p = params
     omega = 2 * np.pi * f
     link = p.suspension_stiffness + 1j * omega * p.suspension_damping

@@ -156,6 +156,16 @@ def _positive(name, value):
     return _real(name, value, 0.0, above=True)
 
 
+def _whole(name, value, low=0, high=math.inf):
+    """`value` as an int: a whole number (Python or numpy int, not a bool) in [low, high]."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise TypeError(f"{name} must be a whole number, got {type(value).__name__} {value!r:.50}")
+    if not low <= value <= high:
+        bounds = f">= {low}" if high == math.inf else f"from {low} to {high}"
+        raise ValueError(f"{name} must be a whole number {bounds}, got {value!r}")
+    return int(value)
+
+
 def _frequencies(name, values):
     values = _array(name, values)
     if np.any(values <= 0):

@@ -36,13 +36,14 @@ import scipy.signal
 
 from .design import scale_suspension
 from .fullcar import BAJA, FullCarParameters
-from .logs import Log, _band, _dof, _path, _positive, _samples, _signal, _whole, write_log
+from .logs import Log, _band, _dof, _path, _positive, _samples, _signal, write_log
 from .road import (
     CLASS_BOUNDS,
     ISO_BAND,
     REFERENCE_SPATIAL_FREQUENCY,
     _real,
     _seed,
+    _whole,
     road_lines,
     roughness_coefficient,
 )

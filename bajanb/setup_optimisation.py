@@ -36,8 +36,8 @@ from .fullcar import (
     tire_stiffness,
 )
 from .identification import SCALE_NAMES
-from .logs import _band, _positive, _whole
-from .road import ISO_BAND, _array, _real, roughness_coefficient
+from .logs import _band, _positive
+from .road import ISO_BAND, _array, _real, _whole, roughness_coefficient
 from .simulation import simulate
 from .spectral import receptance, wheel_input_spectrum
 from .wheelhop import ConvergenceError

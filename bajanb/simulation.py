@@ -339,13 +339,13 @@ def simulate(
 def _check_small_angles(u, tire_contact, stacklevel=3):
     """The run's :class:`Validity`; a RuntimeWarning when unilateral tires left its range."""
     pitch, roll = float(np.abs(u[:, 2]).max()), float(np.abs(u[:, 3]).max())
-    beyond = int(np.count_nonzero(_beyond(u)))
+    beyond = int(np.count_nonzero(_angle(u) > ANGLE_LIMIT))
     return _validity(pitch, roll, beyond / u.shape[0], tire_contact, stacklevel + 1)
 
 
-def _beyond(u):
-    """Steps (rows of u, shape (T, 8)) where |pitch| or |roll| exceeds ANGLE_LIMIT."""
-    return np.maximum(np.abs(u[:, 2]), np.abs(u[:, 3])) > ANGLE_LIMIT
+def _angle(u):
+    """Largest of |pitch| and |roll| (rad) at each step (row) of u, shape (T, 8)."""
+    return np.maximum(np.abs(u[:, 2]), np.abs(u[:, 3]))
 
 
 def _validity(pitch, roll, fraction, tire_contact, stacklevel):

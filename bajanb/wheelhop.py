@@ -54,8 +54,9 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .integration import _check_scheme
 from .modal import check_definite, check_symmetric
-from .road import _array, _real
+from .road import _array, _real, _whole
 from .shocks import Damper, ShockLinks, Spring
 
 
@@ -247,18 +248,10 @@ def newmark_contact(
     C = check_symmetric("C", C, n)
     K = check_symmetric("K", K, n)
     check_definite("M", M)
-    dt = _real("dt", dt, 0.0, 1e6, above=True, unit="s")
-    beta = _real("beta", beta, 0.0, 1e3, above=True)
-    gamma = _real("gamma (>= 1/2: no numerical growth)", gamma, 0.5, 1e3)
-    with np.errstate(all="ignore"):
-        effective = M / (beta * np.float64(dt) ** 2)
-    if not np.all(np.isfinite(effective)):
-        raise ValueError(
-            f"dt = {dt!r} s is too small for beta = {beta!r}: M / (beta dt^2) overflows"
-        )
+    dt, beta, gamma = _check_scheme(M, dt, beta, gamma)
     # a relative tolerance above 1 accepts anything; one below rounding raises ConvergenceError
     tolerance = _real("tolerance", tolerance, 0.0, 1.0)
-    max_iterations = _count("max_iterations", max_iterations)
+    max_iterations = _whole("max_iterations", max_iterations, 1)
     tire_dof = _dofs("tire_dof", tire_dof, n)
     w = tire_dof.size
     kt = _array("tire_stiffness", tire_stiffness, shape=(w,), low=0.0)
@@ -331,15 +324,6 @@ def newmark_contact(
             "tire_stiffness too large, or dt too small or too large for M, C and K"
         )
     return state[:, :n], state[:, n : 2 * n], state[:, 2 * n :], force
-
-
-def _count(name, value, low=1):
-    """`value` as an int, if it is a whole number (Python or numpy, not a bool) >= low."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
-        raise TypeError(f"{name} must be a whole number >= {low}, got {type(value).__name__}")
-    if value < low:
-        raise ValueError(f"{name} must be a whole number >= {low}, got {value!r}")
-    return int(value)
 
 
 def _dofs(name, value, n):

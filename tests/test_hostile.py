@@ -652,7 +652,7 @@ def _drawing_refusals():
         (
             lambda: plots.animate_modes(frequencies, shapes, phases=True),
             TypeError,
-            "phases must be an integer",
+            "phases must be a whole number",
         ),
         (lambda: plots.animate_modes(frequencies, shapes, phases=0), ValueError, "phases must"),
         (lambda: plots.animate_modes(frequencies, shapes, amplitude=1j), TypeError, "amplitude"),
@@ -703,3 +703,11 @@ def test_drawings_take_numpy_numbers_and_any_number_of_modes():
         assert box.children[0].children[1].max == 2
     finally:
         plt.close("all")
+
+
+def test_quarter_car_transmissibility_refuses_frequencies_that_would_overflow():
+    from bajanb.quartercar import MAX_FREQUENCY, transmissibility
+
+    with pytest.raises(ValueError, match="f must be at most MAX_FREQUENCY"):
+        transmissibility([1.0, 1e308])
+    assert np.all(np.isfinite(transmissibility([0.0, MAX_FREQUENCY])))

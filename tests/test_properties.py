@@ -461,13 +461,11 @@ def call_and_judge(function, kwargs):
     check_finite(result, f"{function.__name__}(...)")
 
 
-@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # the small-angle warning of simulate
-@pytest.mark.parametrize(
-    "function, legal", CASES, ids=[f"{f.__module__}.{f.__qualname__}" for f, _ in CASES]
-)
-def test_every_call_is_finite_or_a_named_error(function, legal):
+def judge_examples(function, legal, max_examples):
+    """call_and_judge on `max_examples` derandomized draws of arguments(**legal)."""
+
     @settings(
-        max_examples=60,
+        max_examples=max_examples,
         deadline=None,
         suppress_health_check=[HealthCheck.too_slow],
         database=None,
@@ -478,6 +476,14 @@ def test_every_call_is_finite_or_a_named_error(function, legal):
         call_and_judge(function, kwargs)
 
     run()
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # the small-angle warning of simulate
+@pytest.mark.parametrize(
+    "function, legal", CASES, ids=[f"{f.__module__}.{f.__qualname__}" for f, _ in CASES]
+)
+def test_every_call_is_finite_or_a_named_error(function, legal):
+    judge_examples(function, legal, max_examples=60)
 
 
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")
@@ -485,18 +491,7 @@ def test_every_call_is_finite_or_a_named_error(function, legal):
     "function, legal", SLOW_CASES, ids=[f"{f.__module__}.{f.__qualname__}" for f, _ in SLOW_CASES]
 )
 def test_slow_entry_points_are_finite_or_a_named_error(function, legal):
-    @settings(
-        max_examples=15,
-        deadline=None,
-        suppress_health_check=[HealthCheck.too_slow],
-        database=None,
-        derandomize=True,
-    )
-    @given(arguments(**legal))
-    def run(kwargs):
-        call_and_judge(function, kwargs)
-
-    run()
+    judge_examples(function, legal, max_examples=15)
 
 
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")
@@ -506,18 +501,7 @@ def test_slow_entry_points_are_finite_or_a_named_error(function, legal):
 def test_drawings_are_finite_or_a_named_error(function, legal):
     matplotlib.use("Agg")  # no window; every figure is closed after its call
 
-    @settings(
-        max_examples=20,
-        deadline=None,
-        suppress_health_check=[HealthCheck.too_slow],
-        database=None,
-        derandomize=True,
-    )
-    @given(arguments(**legal))
-    def run(kwargs):
-        call_and_judge(function, kwargs)
-
-    run()
+    judge_examples(function, legal, max_examples=20)
 
 
 def test_legal_scales_of_the_car_give_finite_results():
