@@ -23,6 +23,7 @@ import csv
 import io
 import math
 import os
+import pathlib
 import warnings
 from dataclasses import dataclass, replace
 
@@ -151,13 +152,27 @@ class _Table:
 
 def _data_lines(text, comment):
     """1-based numbers of a CSV text's lines that are not blank once comments are cut."""
-    numbers = []
-    for number, line in enumerate(text.splitlines(), start=1):
-        if comment is not None:
-            line = line.split(comment, 1)[0]
-        if line.strip():
-            numbers.append(number)
-    return numbers, text.splitlines()
+    lines = text.splitlines()
+    if comment is None:
+        numbers = [number for number, line in enumerate(lines, start=1) if line.strip()]
+    else:
+        numbers = [
+            number
+            for number, line in enumerate(lines, start=1)
+            if line.split(comment, 1)[0].strip()
+        ]
+    return numbers, lines
+
+
+def _field_counts(text, rows, delimiter):
+    """Fields in each of `rows` (lines of `text`): the delimiters counted, or csv's reader.
+
+    Without a quote (or NUL) in the text a field never holds the delimiter, and the count
+    is exactly csv's; otherwise csv.reader parses the rows.
+    """
+    if '"' in text or "\0" in text:
+        return [len(row) for row in csv.reader(rows, delimiter=delimiter)]
+    return [row.count(delimiter) + 1 for row in rows]
 
 
 def _read_table(source, comment, delimiter, decimal, encoding):
@@ -174,7 +189,7 @@ def _read_table(source, comment, delimiter, decimal, encoding):
     numbers, lines = _data_lines(text, comment)
     if not numbers:
         raise ValueError(f"{label}, line 1: the file is empty (a header is needed)")
-    fields = [len(row) for row in csv.reader([lines[n - 1] for n in numbers], delimiter=delimiter)]
+    fields = _field_counts(text, [lines[n - 1] for n in numbers], delimiter)
     for number, count in zip(numbers[1:], fields[1:], strict=True):
         if count != fields[0]:
             first = lines[numbers[0] - 1].lstrip()[:1]
@@ -508,6 +523,7 @@ def write_log(log, path, digits=6):
     table = np.column_stack([log.t] + [log.channels[n] for n in names])
     fmt = ["%.6f"] + [f"%.{digits}g"] * len(names)
     np.savetxt(path, table, fmt=fmt, delimiter=",", header=",".join(["t", *names]), comments="")
+    return pathlib.Path(path)
 
 
 # --------------------------------------------------------------------------- ride report

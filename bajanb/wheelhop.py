@@ -581,6 +581,7 @@ def _newton(p, state, force, start, contact, stop_state, end=None, regime=None):
 
 
 SHORTEST_BLOCK, LONGEST_BLOCK = 32, 1024  # steps; blocks double while the set holds
+SHORTEST_RESTART = 4  # steps, the least first block after a set change (`_restart_length`)
 TABLE_MARGIN = 1e-9  # m or m/s a link may pass a table point by and keep its segment
 
 
@@ -688,6 +689,10 @@ class _SetMap(NamedTuple):
     road_residual: np.ndarray  # (2w + 1, n) the residual's part from r = (z, dz/dt, 1), N
     weights: np.ndarray  # (n, 2n) residual -> (residual, increment) over their floors
     contact: np.ndarray  # (w,) bool
+    link_low: np.ndarray  # (2L,) the links' segment starts less TABLE_MARGIN (-inf: none)
+    link_high: np.ndarray  # (2L,) their ends plus TABLE_MARGIN (+inf: none)
+    link_slopes: np.ndarray  # (2L,) the segments' slopes, N/m or N s/m
+    link_intercepts: np.ndarray  # (2L,) and their intercepts, N
 
 
 def _set_map(p, view, contact, stop_state, regime):
@@ -713,14 +718,41 @@ def _set_map(p, view, contact, stop_state, regime):
         weights = np.hstack(
             [np.eye(n) / (p.tolerance * view.load_scale), inverse_T / (p.tolerance * 1e-6)]
         )
-    return _SetMap(powers, road_map, inverse_T, readout, road_residual, weights, contact.copy())
+    return _SetMap(
+        powers,
+        road_map,
+        inverse_T,
+        readout,
+        road_residual,
+        weights,
+        contact.copy(),
+        *_segment_bounds(p, regime),
+    )
+
+
+def _segment_bounds(p, regime):
+    """The regime's segments of the links: where each holds (with TABLE_MARGIN), its line.
+
+    Returns (low, high, slopes, intercepts), shape (2L,) each; empty without links. A
+    value on a table point (a shaft at rest, to rounding) may stay on either side: the
+    force is continuous there, so the set is left only past the margin.
+    """
+    if p.shocks is None:
+        empty = np.zeros(0)
+        return empty, empty, empty, empty
+    tables = p.tables
+    every = np.arange(tables.ratio.size)
+    low = np.where(regime > 0, tables.breaks[every, regime], -np.inf) - TABLE_MARGIN
+    high = np.where(regime < tables.last, tables.breaks[every, regime + 1], np.inf)
+    return low, high + TABLE_MARGIN, tables.slopes[every, regime], tables.intercepts[every, regime]
 
 
 def _block(p, view, step_map, state, j, size):
     """Steps j + 1 .. j + size under one set, written into `state`; returns their readout.
 
     The prefix scan: x[k] = sum_i x[i] (A^T)^(k - i), with A^(2^l) doubling the reach.
-    Row k depends on rows up to k only, so the steps do not depend on `size`. Returns
+    Row k depends on rows up to k only, so the steps do not depend on `size` (but for
+    rounding: BLAS may sum a product of more rows in another order). Returns
     the readout of steps j .. j + size, shape (size + 1, columns).
     """
     x = state[j + 1 : j + 1 + size]
@@ -760,17 +792,13 @@ def _contradiction(p, view, step_map, out, x, j, stop_state, regime):
         stops_now = _stop_state(p, out[1:, w : w + s])
         kept = min(kept, _first(stops_now != stop_state, size))
     if links:  # spring travels and damper shaft velocities, and their segments
-        every = np.arange(2 * links)
         values = view.link_base - p.tables.ratio * out[1:, w + s : view.at]
-        # a value on a table point (a shaft at rest, to rounding) may stay on either
-        # side: the force is continuous there, so leave the set only past a margin
-        low = np.where(regime > 0, p.tables.breaks[every, regime], -np.inf)
-        high = np.where(regime < p.tables.last, p.tables.breaks[every, regime + 1], np.inf)
-        outside = (values < low - TABLE_MARGIN) | (values > high + TABLE_MARGIN)
+        outside = values < step_map.link_low  # past the set's segments and the margin
+        outside |= values > step_map.link_high
         kept = min(kept, _first(outside, size))
         if kept < size:  # the segments of the step that contradicts the set, that row only
-            segments = np.sum(values[kept][:, None] >= p.tables.breaks, axis=1) - 1
-            segments = np.clip(segments, 0, p.tables.last)
+            segments = (values[kept][:, None] >= p.tables.breaks).sum(axis=1) - 1
+            segments = np.minimum(np.maximum(segments, 0), p.tables.last)
     return raw, kept, stops_now, values, segments
 
 
@@ -790,9 +818,8 @@ def _residual(p, view, step_map, out, j, kept, stop_state, regime, values):
         excess = (stretch - _stop_limits(p, stop_state)) * (stop_state != 0)
         residual += p.stop_k * excess @ p.rows
     if links:  # the links' forces on the segments of the regime
-        every = np.arange(2 * links)
-        forces = p.tables.slopes[every, regime] * values[:kept]
-        wheel = p.tables.ratio * (forces + p.tables.intercepts[every, regime])
+        forces = step_map.link_slopes * values[:kept]
+        wheel = p.tables.ratio * (forces + step_map.link_intercepts)
         link = wheel[:, :links] + wheel[:, links:] - p.shocks.static_force
         residual -= link @ p.shocks.rows
     return residual
@@ -820,6 +847,18 @@ def _passed(p, view, step_map, out, x, residual):
     return kept if passed.all() else int(np.argmin(passed))
 
 
+def _restart_length(held):
+    """The first block after a set change: twice the steps the last set held, as a power of 2.
+
+    From SHORTEST_RESTART to SHORTEST_BLOCK steps. Where sets change every few steps (a
+    damper's knee and its bump/rebound point, crossed many times a second) a block of
+    SHORTEST_BLOCK would mostly compute steps that are thrown away; where they hold long,
+    the block is SHORTEST_BLOCK as before. A block's steps do not depend on its length
+    (`_block`) but for rounding, so this changes the work, not the result.
+    """
+    return min(SHORTEST_BLOCK, max(SHORTEST_RESTART, 1 << (2 * held).bit_length()))
+
+
 def _event_driven(p, state, force, contact, stop_state, regime=None):
     """The fast path (module docstring): blocks of affine steps between set changes."""
     steps, n = state.shape[0], p.M.shape[0]
@@ -828,7 +867,7 @@ def _event_driven(p, state, force, contact, stop_state, regime=None):
     view = _readout(p)
     maps = {}
     contact = contact > 0
-    j, length, tries = 0, SHORTEST_BLOCK, 0
+    j, length, tries, held = 0, SHORTEST_BLOCK, 0, 0
     while j < steps - 1:
         key = (contact.tobytes(), stop_state.tobytes(), regime.tobytes())
         if key not in maps:
@@ -845,10 +884,10 @@ def _event_driven(p, state, force, contact, stop_state, regime=None):
             residual = _residual(p, view, step_map, out, j, kept, stop_state, regime, values)
             good = _passed(p, view, step_map, out, x, residual)
             np.maximum(raw[:good], 0.0, out=force[j + 1 : j + 1 + good])
-            j += good
+            j, held = j + good, held + good
             if good < kept:  # a step failed the tests: leave it to the textbook loop
                 contact, stop_state = _newton(p, state, force, j, contact, stop_state, j + 1)
-                contact, j, length, tries = contact > 0, j + 1, SHORTEST_BLOCK, 0
+                contact, j, length, tries, held = contact > 0, j + 1, SHORTEST_BLOCK, 0, 0
                 regime = _shock_forces(p, state[j, :n], state[j, n : 2 * n])[1]
                 continue
         if kept == size:
@@ -871,4 +910,4 @@ def _event_driven(p, state, force, contact, stop_state, regime=None):
             contact, stop_state = _newton(p, state, force, j, contact, stop_state, j + 1)
             contact, j, tries = contact > 0, j + 1, 0
             regime = _shock_forces(p, state[j, :n], state[j, n : 2 * n])[1]
-        length = SHORTEST_BLOCK
+        length, held = _restart_length(held), 0

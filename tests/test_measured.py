@@ -144,6 +144,25 @@ def test_a_row_with_a_missing_field_names_the_line(tmp_path):
         read_log(write(tmp_path, "\n".join(lines)))
 
 
+def test_a_quoted_field_holding_the_delimiter_is_one_field(tmp_path):
+    # with a quote in the file the fields are csv's, not the delimiters counted
+    lines = sine_csv()
+    lines[0] = '"t","seat_az","fl_az"'
+    lines[5] = '"0.040000","0,5","0.04"'
+    with pytest.raises(ValueError, match=r"line 6, column 2 \('seat_az'\): '0,5' is not"):
+        read_log(write(tmp_path, "\n".join(lines)))
+    lines[7] = '"0.060000","0.3"'  # a short row is still named, quoted
+    with pytest.raises(ValueError, match=r"log.csv, line 8: 2 fields, the header has 3"):
+        read_log(write(tmp_path, "\n".join(lines)))
+
+
+def test_write_log_returns_the_path_it_wrote(tmp_path):
+    log = read_log(write(tmp_path, "\n".join(sine_csv())))
+    written = write_log(log, str(tmp_path / "again.csv"))
+    assert written == tmp_path / "again.csv" and written.is_file()
+    assert np.array_equal(read_log(written).channels["fl_az"], log.channels["fl_az"])
+
+
 def test_unknown_units_name_the_argument(tmp_path):
     path = write(tmp_path, "\n".join(sine_csv()))
     with pytest.raises(ValueError, match=r"units\['seat_az'\]"):
