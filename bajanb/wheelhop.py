@@ -691,8 +691,6 @@ class _SetMap(NamedTuple):
     contact: np.ndarray  # (w,) bool
     link_low: np.ndarray  # (2L,) the links' segment starts less TABLE_MARGIN (-inf: none)
     link_high: np.ndarray  # (2L,) their ends plus TABLE_MARGIN (+inf: none)
-    link_slopes: np.ndarray  # (2L,) the segments' slopes, N/m or N s/m
-    link_intercepts: np.ndarray  # (2L,) and their intercepts, N
 
 
 def _set_map(p, view, contact, stop_state, regime):
@@ -718,16 +716,30 @@ def _set_map(p, view, contact, stop_state, regime):
         weights = np.hstack(
             [np.eye(n) / (p.tolerance * view.load_scale), inverse_T / (p.tolerance * 1e-6)]
         )
+    low, high, slopes, intercepts = _segment_bounds(p, regime)
+    if view.links:
+        _fold_links(p, view, readout, road_residual, slopes, intercepts)
     return _SetMap(
-        powers,
-        road_map,
-        inverse_T,
-        readout,
-        road_residual,
-        weights,
-        contact.copy(),
-        *_segment_bounds(p, regime),
+        powers, road_map, inverse_T, readout, road_residual, weights, contact.copy(), low, high
     )
+
+
+def _fold_links(p, view, readout, road_residual, slopes, intercepts):
+    """Fold the links' forces on the set's segments into the residual's readout, in place.
+
+    On its segment a link's force is linear in its travel or shaft velocity y (the
+    readout's link columns): the wheel sees MR (slope (y0 - MR y) + intercept), y0 the
+    spring's travel at u = 0 (0 for a damper). Less the static force, onto the DoF
+    through the link's row, its y part joins the [K C M] columns, the rest the
+    residual's constant (the last row of `road_residual`).
+    """
+    rows = np.vstack([p.shocks.rows, p.shocks.rows])  # (2L, n): springs, then dampers
+    ratio, at, n = p.tables.ratio, view.at, p.M.shape[0]
+    readout[:, at : at + n] += view.matrix[:, at - ratio.size : at] @ (
+        (ratio**2 * slopes)[:, None] * rows
+    )
+    wheel = ratio * (slopes * view.link_base + intercepts)  # at y = 0, N
+    road_residual[-1] -= wheel @ rows - p.shocks.static_force @ p.shocks.rows
 
 
 def _segment_bounds(p, regime):
@@ -802,14 +814,14 @@ def _contradiction(p, view, step_map, out, x, j, stop_state, regime):
     return raw, kept, stops_now, values, segments
 
 
-def _residual(p, view, step_map, out, j, kept, stop_state, regime, values):
+def _residual(p, view, step_map, out, j, kept, stop_state):
     """The textbook's equilibrium residual of the first `kept` steps of a block, N.
 
     On those steps the set holds (`_set_map`): the readout's [K C M] columns and
-    `road_residual` give the tires' part, the engaged stops and the links' segments
-    add theirs.
+    `road_residual` give the tires' and the links' part (`_fold_links`), the engaged
+    stops add theirs.
     """
-    n, w, s, links = p.M.shape[0], p.tire_dof.size, p.rows.shape[0], view.links
+    n, w, s = p.M.shape[0], p.tire_dof.size, p.rows.shape[0]
     residual = out[1 : kept + 1, view.at : view.at + n] + (
         view.road[j + 1 : j + 1 + kept] @ step_map.road_residual
     )
@@ -817,11 +829,6 @@ def _residual(p, view, step_map, out, j, kept, stop_state, regime, values):
         stretch = out[1 : kept + 1, w : w + s]
         excess = (stretch - _stop_limits(p, stop_state)) * (stop_state != 0)
         residual += p.stop_k * excess @ p.rows
-    if links:  # the links' forces on the segments of the regime
-        forces = step_map.link_slopes * values[:kept]
-        wheel = p.tables.ratio * (forces + step_map.link_intercepts)
-        link = wheel[:, :links] + wheel[:, links:] - p.shocks.static_force
-        residual -= link @ p.shocks.rows
     return residual
 
 
@@ -881,7 +888,7 @@ def _event_driven(p, state, force, contact, stop_state, regime=None):
         )
         if kept:
             tries = 0
-            residual = _residual(p, view, step_map, out, j, kept, stop_state, regime, values)
+            residual = _residual(p, view, step_map, out, j, kept, stop_state)
             good = _passed(p, view, step_map, out, x, residual)
             np.maximum(raw[:good], 0.0, out=force[j + 1 : j + 1 + good])
             j, held = j + good, held + good
