@@ -234,6 +234,37 @@ def bench_wheelhop(quick):
         ),
         ("ratio unilateral simulate (fast) / linear simulate", fast / linear, ""),
         ("ratio textbook Newton loop / event-driven fast path", textbook / fast, ""),
+        *bench_knee_dampers(quick),
+    ]
+
+
+def bench_knee_dampers(quick):
+    """Notebook 13's run with asymmetric knee dampers: a set change every few steps.
+
+    The dampers' bump/rebound point and knees are crossed about 160 times a second, so
+    the fast path's blocks are a few steps long: what it costs per block shows here.
+    """
+    from bajanb.shocks import Damper
+
+    duration = 5.0 if quick else 25.0
+    c2 = bajanb.BAJA.front_suspension_damping
+    knee = Damper.asymmetric(
+        2 * c2 / 3, 4 * c2 / 3, knee=0.1, high_speed_bump=c2 / 3, high_speed_rebound=2 * c2 / 3
+    )
+
+    def run(method):
+        return bajanb.simulate(
+            "D", 10.0, duration, 2e-3, seed=13, start="equilibrium",
+            tire_contact="unilateral", dampers=(knee, knee), method=method,
+        )  # fmt: skip
+
+    fast = median_time(lambda: run("fast"), 5)
+    textbook = median_time(lambda: run("textbook"), 1 if quick else 3)
+    label = f"unilateral tires and knee dampers, class D at 10 m/s, {duration:g} s at 2 ms"
+    return [
+        (f"simulate, {label}, event-driven fast path", fast, "notebook 13's run"),
+        (f"simulate, {label}, textbook Newton loop", textbook, ""),
+        ("ratio textbook Newton loop / fast path, knee dampers", textbook / fast, ""),
     ]
 
 
