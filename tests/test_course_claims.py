@@ -997,7 +997,7 @@ def test_06_seat_psd_ratio_dips_near_the_heave_notches_and_the_modes_around_the_
 
     dips, heave = _dips06(grid, psd(wb) / psd(0.0)), (np.arange(4) + 0.5) * 10 / wb
     assert len(dips) == 4 and np.allclose(dips, heave, rtol=0.06)
-    assert np.allclose(dips[1:], heave[1:], rtol=0.01)
+    assert np.allclose(dips[1:], heave[1:], rtol=0.004)  # "the others within 0.4 %"
     assert np.allclose(modes.frequencies[1:4], [3.21, 3.30, 3.67], atol=0.005)
     assert modes.frequencies[2] < dips[0] < modes.frequencies[3]
     assert abs(5.0 / (2 * wb) / modes.frequencies[0] - 1) < 0.03  # the 5 m/s notch on the mode
@@ -1228,6 +1228,49 @@ def test_06_from_5_to_7_m_s_the_bands_nearly_cancel_and_the_iso_band_hardly_coun
     assert 5e-6 < abs(exponents[0] - exponents[1]) < 2e-5  # "only about 1e-5"
 
 
+def test_06_road_input_minima_within_one_step_of_the_1_mhz_grid():
+    wb, speed = bb.BAJA.wheelbase, 10.0
+    top = min(28.0, bb.ISO_BAND[1] * speed)
+    fine = np.linspace(0.5, top, round((top - 0.5) / 1e-3) + 1)
+    S = wheel_input_spectrum(fine, speed, "C", wb)
+    heave, pitch = (np.arange(9) + 0.5) * speed / wb, np.arange(1, 9) * speed / wb
+    combos = (
+        (np.full(4, 0.25), heave),
+        (np.array([1, 1, -1, -1]) / (2 * wb), pitch),
+        (np.array([-1, 1, 1, -1]) / (4 * bb.BAJA.left_half_track), heave),  # roll: as heave
+    )
+    for combo, notches in combos:
+        psd = np.real(np.einsum("i,fij,j->f", combo, S, combo))
+        minima = _dips06(fine, psd)
+        expected = notches[notches < top]
+        assert len(minima) == len(expected) and np.all(np.abs(minima - expected) <= 1e-3)
+
+
+def test_06_seat_has_a_shoulder_at_the_first_heave_notch_and_the_delay_lowers_its_peak():
+    f, wb = np.geomspace(0.2, 30.0, 3000), bb.BAJA.wheelbase
+    Hr, H0 = _road_response06(f, 10.0), _road_response06(f, 10.0, delay=False)
+    heave = (np.arange(4) + 0.5) * 10.0 / wb
+    seat_dips = _dips06(f, np.abs(Hr[:, 0]))
+    assert not np.any(np.abs(seat_dips - heave[0]) < 0.3 * heave[0])  # a shoulder, no zero
+    assert all(np.abs(seat_dips - fn).min() < 0.01 * fn for fn in heave[1:])  # dips above it
+    peak = f[np.abs(Hr[:, 0]).argmax()]
+    assert abs(np.abs(H0[:, 0]).max() - 5.85) < 0.005 and abs(np.abs(Hr[:, 0]).max() - 4.18) < 0.005
+    assert abs(abs(np.cos(np.pi * peak * wb / 10.0)) - 0.69) < 0.005  # "passes only 0.69"
+
+
+def test_06_three_overdamped_pairs_join_a_slow_body_root_to_a_fast_wheel_root():
+    M, C, K = bb.matrices(bb.BAJA)
+    damped = bb.damped_modes(M, C, K)
+
+    def wheel_share(root):
+        energy = np.linalg.svd(root**2 * M + root * C + K)[2][-1] ** 2 * np.diag(M)
+        return energy[4:].sum() / energy.sum()
+
+    shares = [[wheel_share(r) for r in damped.eigenvalues[k].real] for k in range(4, 8)]
+    body_wheel = [slow <= 0.2 and fast >= 0.7 for slow, fast in shares]
+    assert body_wheel == [True, True, True, False]  # mode 8 pairs two wheel roots
+
+
 # (end of notebook 06)
 
 
@@ -1254,7 +1297,7 @@ def test_06_dips_within_1_percent_and_the_coupled_first_heave_notch():
     Hr, H0 = _road_response06(f, 10.0), _road_response06(f, 10.0, delay=False)
     heave, pitch = (np.arange(5) + 0.5) * 10 / wb, np.arange(1, 5) * 10 / wb
     within = ((2, pitch[pitch < 30], 0.011), (1, heave[(heave > 5) & (heave < 30)], 0.005))
-    for dof, notches, rtol in within:  # "within 1.1 %" (pitch: 7.20 against 7.13 Hz is 1.07 %)
+    for dof, notches, rtol in within:  # "within about 1 %" (7.20 against 7.13 Hz: 1.07 %)
         found = _dips06(f, np.abs(Hr[:, dof]))
         assert all(np.abs(found - fn).min() < rtol * fn for fn in notches)
     solid, dashed = _dips06(f, np.abs(Hr[:, 1])), _dips06(f, np.abs(H0[:, 1]))
