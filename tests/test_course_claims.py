@@ -1338,6 +1338,14 @@ def test_07_half_damping_raises_seat_aw_and_lowers_body_rms():
     from bajanb.explorer import range_flags
 
     assert range_flags(base) == () and range_flags(soft) == ()  # "no flag"
+    # "+3.6 % on the record ... what is left is still 2 points" against +1.7 %
+    half = [
+        bb.spectral_response("D", 7.5, params=r.params, curve="Wk").weighted_acceleration_rms[0]
+        for r in (base, soft)
+    ]
+    left = 100 * (soft.seat_weighted_rms / base.seat_weighted_rms - half[1] / half[0])
+    assert 1.5 < left < 2.5
+    assert abs(1 / (base.f[1] - base.f[0]) - 4.1) < 0.05  # "segments ... 4.1 s long"
 
 
 def test_07_class_h_is_past_the_models_range():
@@ -1555,6 +1563,19 @@ def test_07_stiffer_cushion_bounce_passes_pitch():
     assert base["body"] < base["pitch"] < stiff["body"]  # "pushed up past pitch"
     assert abs(100 * (stiff["pitch"] / base["pitch"] - 1) + 0.3) < 0.05  # "pitch down (-0.3 %)"
     assert np.all(np.sort(f1) >= np.sort(f0) * (1 - 1e-12))  # "sorted, no frequency falls"
+    assert abs(stiff["pitch"] - 3.29) < 0.005  # "the pitch-like mode ends lower (3.29 Hz)"
+    assert abs(base["pitch"] - base["body"] - 0.09) < 0.005  # "their 0.09 Hz gap"
+    # first order, each shape kept: "would carry the bounce (3.38 Hz) past pitch (3.31 Hz)"
+    first = f0[:4] * np.sqrt(1 + 0.25 * _07_strain_shares()[0, :4])
+    order = {name: first[j] for j, name in enumerate(names0[:4])}
+    assert abs(order["body"] - 3.38) < 0.005 and abs(order["pitch"] - 3.31) < 0.005
+    assert abs(order["seat"] - 1.86) < 0.005 and abs(stiff["seat"] - 1.84) < 0.005
+    # "they repel": the exact pair lies wider apart than the first-order pair, the seat lower
+    assert stiff["body"] - stiff["pitch"] > order["body"] - order["pitch"]
+    assert stiff["seat"] < order["seat"]
+    # measured against first order: seat +5.4 against +6.3 %, bounce +6.4 against +5.4 %
+    missed = [100 * abs(stiff[n] - order[n]) / base[n] for n in ("seat", "body")]
+    assert all(0.5 < m < 1.5 for m in missed)
 
 
 def test_07_dampers_lift_pitch_above_undamped_toward_rigid_link():
@@ -1627,6 +1648,7 @@ def test_07_exercise_class_c_dampers_doubled():
         for c, v in (("D", 7.5), ("D", 15.0), ("C", 15.0))
     }
     assert abs(aw["D", 7.5] - 1.26) < 0.005  # "1.26 (dampers x 2 on class D at 27 km/h)"
+    assert abs(aw["D", 15.0] / aw["D", 7.5] - 1.74) < 0.005  # "x 1.74, not x 1.93"
     # the class factor is exact: linear model, class C = class D's PSD / 4
     assert np.isclose(0.5 * aw["D", 15.0], aw["C", 15.0], rtol=1e-9)
     # the speed ratio is not: with the dampers doubled it is not Table 2's x 1.93, and the
@@ -1645,6 +1667,24 @@ def test_07_printed_readings_in_the_damping_section():
     same = [bb.spectral_response("D", v, cutoff=1e3).acceleration_rms[0] for v in (7.5, 15.0)]
     assert abs(same[1] / same[0] - 2.10) < 0.005  # "the ratio is still x 2.10"
     assert abs(100 * bb.lift_off_probability("E", 60 / 3.6).max() - 19.9) < 0.05  # "19.9 % there"
+
+
+def test_07_damper_against_spring_at_the_pitch_resonance():
+    from bajanb.explorer import car
+
+    ratio = {}  # c omega / k at the damped pitch frequency, front and rear
+    for s in (0.5, 1.0, 2.0):
+        params = car(damping_scale=s)
+        omega = 2 * np.pi * bb.damped_modes(*bb.matrices(params)).damped_frequencies[2]
+        ratio[s] = np.array(
+            [
+                params.front_suspension_damping * omega / params.front_suspension_stiffness,
+                params.rear_suspension_damping * omega / params.rear_suspension_stiffness,
+            ]
+        )
+    assert np.all((0.6 < ratio[0.5]) & (ratio[0.5] < 1.3))  # "about 1 halved"
+    assert np.all((1.8 < ratio[1.0]) & (ratio[1.0] < 3.2))  # "2 to 3 at Table 2's damping"
+    assert np.all((4.0 < ratio[2.0]) & (ratio[2.0] < 7.0))  # "4 to 7 doubled"
 
 
 # (end of notebook 07)
