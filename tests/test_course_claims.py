@@ -1547,7 +1547,7 @@ def test_07_softer_dampers_help_grip():
 def test_07_wk_is_near_one_from_4_to_10_hz():
     plateau = np.abs(bb.weighting_response(np.linspace(4.0, 10.0, 61), "Wk"))
     low = np.abs(bb.weighting_response(np.linspace(1.0, 2.0, 11), "Wk"))
-    assert np.all((0.95 < plateau) & (plateau < 1.06))  # "near 1 from about 4 to 10 Hz"
+    assert np.all((0.95 < plateau) & (plateau < 1.06))  # "about 1 from 4 to 10 Hz (its plateau)"
     assert np.all((0.45 < low) & (low < 0.56))  # "about half at 1 to 2 Hz"
     ends = np.abs(bb.weighting_response(np.array([0.5, 1.0, 10.0, 20.0]), "Wk"))
     assert ends[0] < ends[1] and ends[3] < ends[2]  # "falling off on either side"
@@ -1570,6 +1570,7 @@ def test_07_stiffer_cushion_bounce_passes_pitch():
     order = {name: first[j] for j, name in enumerate(names0[:4])}
     assert abs(order["body"] - 3.38) < 0.005 and abs(order["pitch"] - 3.31) < 0.005
     assert abs(order["seat"] - 1.86) < 0.005 and abs(stiff["seat"] - 1.84) < 0.005
+    assert abs(order["body"] - base["body"] - 0.17) < 0.005  # "moves the bounce 0.17 Hz"
     # "they repel": the exact pair lies wider apart than the first-order pair, the seat lower
     assert stiff["body"] - stiff["pitch"] > order["body"] - order["pitch"]
     assert stiff["seat"] < order["seat"]
