@@ -36,6 +36,7 @@ from .fullcar import (
     FullCarParameters,
     matrices,
     spring_damper_links,
+    static_wheel_loads,
     suspension_rows,
     suspension_travel,
 )
@@ -178,6 +179,25 @@ def _energy(result):
     }
 
 
+def _stop_reference(params, dampers, springs, gravity):
+    """Suspension stretch of the static ride position from free length, m, shape (4,).
+
+    That of :func:`bajanb.shocks.car_shock_links` at the static loads; with Table 2's
+    linear springs (``Spring.linear``: travel_at(F) = (F - 0) / k, motion ratio 1) the
+    same numbers, -(static load less the wheel's weight) / k, without building the links.
+    """
+    if dampers is None and springs is None:
+        stiffness = spring_damper_links(params)[1][1:][[0, 0, 2, 2]]
+        for k in np.unique(stiffness):  # Spring.linear's check
+            _real("stiffness", k, 0.0, 1e9, above=True, unit="N/m")
+        wheel_masses = np.array([params.front_wheel_mass] * 2 + [params.rear_wheel_mass] * 2)
+        load = static_wheel_loads(params, gravity) - wheel_masses * gravity
+        return -(load / stiffness)
+    static_links, _, _ = car_shock_links(params, dampers, springs, at_static=True, gravity=gravity)
+    ratios = np.array([s.motion_ratio for s in static_links.springs])
+    return -static_links.spring_travel / ratios
+
+
 def drop_test(
     params=BAJA,
     height=0.3,
@@ -255,9 +275,7 @@ def drop_test(
     wheels = np.arange(4, 8)
     # the car without tires (and without the suspension links that tables carry)
     C, K, links = contact_structure(params, dampers, springs, at_static=False)
-    static_links, _, _ = car_shock_links(params, dampers, springs, at_static=True, gravity=gravity)
-    ratios = np.array([s.motion_ratio for s in static_links.springs])
-    stop_reference = -static_links.spring_travel / ratios  # static stretch from free length
+    stop_reference = _stop_reference(params, dampers, springs, gravity)
     weight = np.zeros(8)
     weight[TRANSLATIONS] = -np.diag(M)[TRANSLATIONS] * gravity
     u0 = np.zeros(8)

@@ -40,7 +40,7 @@ from .identification import SCALE_NAMES
 from .logs import _band, _positive
 from .road import ISO_BAND, _array, _real, _whole, roughness_coefficient
 from .simulation import simulate
-from .spectral import road_transmissibility, wheel_input_spectrum
+from .spectral import wheel_input_spectrum
 from .wheelhop import ConvergenceError
 
 # --------------------------------------------------------------------------- setup
@@ -127,8 +127,74 @@ def _quadratic(T, S):
     return np.real(np.sum((T @ S) * np.conj(T), axis=-1))
 
 
+def _trapezoid_weights(f):
+    """Weights w (F,) with w @ y = np.trapezoid(y, f), in Hz."""
+    half = np.diff(f) / 2
+    weights = np.zeros(f.size)
+    weights[:-1] += half
+    weights[1:] += half
+    return weights
+
+
+ROWS_PER_PRODUCT = 64
+"""Rows of each complex matrix product in :func:`_rows_times` (OpenBLAS threads a complex
+product of more rows, which is many times slower on a busy machine)."""
+
+
+def _rows_times(a, b):
+    """a @ b for complex a (F, k) and b (k, m), as a stack of small products, shape (F, m)."""
+    blocks = -(-a.shape[0] // ROWS_PER_PRODUCT)
+    padded = np.zeros((blocks * ROWS_PER_PRODUCT, a.shape[1]), dtype=complex)
+    padded[: a.shape[0]] = a
+    product = padded.reshape(blocks, ROWS_PER_PRODUCT, -1) @ b
+    return product.reshape(-1, b.shape[1])[: a.shape[0]]
+
+
+def _modal_outputs(car):
+    """Poles and modal residues of the seat, the suspensions and the wheels per road input.
+
+    The state-space form x' = A x of the 8-DoF car (x = (z, z')) has eigenvalues
+    lambda_k and right eigenvectors V, so (s^2 M + s C + K)^-1 = V_z diag(1 / (s -
+    lambda_k)) (V^-1)_z' M^-1; with the tire coupling k_t + s c_t on the wheel rows, and
+    since sum_k V_z,k (V^-1)_k,z' = 0,
+
+        H(s) = sum_k R_k / (s - lambda_k),   R_k = V_z,k (V^-1)_k,z' M^-1 E (k_t + lambda_k c_t),
+
+    the transmissibility of :func:`bajanb.spectral.road_transmissibility` as a sum over
+    the 16 modes (s = i 2 pi f).
+
+    Parameters
+    ----------
+    car : FullCarParameters
+
+    Returns
+    -------
+    poles : ndarray of complex, shape (16,)
+        lambda_k, 1/s.
+    residues : ndarray of complex, shape (16, 36)
+        R_k of the 9 outputs (seat z1, the suspensions FR, FL, RL, RR of
+        :func:`bajanb.fullcar.suspension_rows`, the wheels z5..z8) per road input FR, FL,
+        RL, RR, flattened output-major; m/m per s.
+    """
+    M, C, K = matrices(car)
+    mass = np.diag(M)
+    state = np.zeros((16, 16))
+    state[:8, 8:] = np.eye(8)
+    state[8:, :8] = -K / mass[:, None]
+    state[8:, 8:] = -C / mass[:, None]
+    poles, V = np.linalg.eig(state)
+    to_wheels = np.linalg.inv(V)[:, 12:16] / mass[4:8]  # (V^-1)_k,z' M^-1 E, (16, 4)
+    inputs = to_wheels * (tire_stiffness(car) + poles[:, None] * tire_damping(car))
+    outputs = np.vstack([np.eye(8)[:1], suspension_rows(car), np.eye(8)[4:8]]) @ V[:8]
+    return poles, (outputs.T[:, :, None] * inputs[:, None, :]).reshape(16, 36)
+
+
 class _RideModel:
-    """Seat a_w, travel and tire-load r.m.s. of a car over several speeds (internal, fast)."""
+    """Seat a_w, travel and tire-load r.m.s. of a car over several speeds (internal, fast).
+
+    The transmissibility is the sum over modes of :func:`_modal_outputs` (within 1e-12 of
+    :func:`bajanb.spectral.road_transmissibility`), integrated by the trapezoidal rule.
+    """
 
     def __init__(self, road, speeds, params, points):
         self.params = params
@@ -141,28 +207,29 @@ class _RideModel:
             wk = np.abs(weighting_response(f, "Wk")) ** 2
             self.grids.append((f, S, wk))
         self.f = np.concatenate([g[0] for g in self.grids])
+        self.spectrum = np.concatenate([g[1] for g in self.grids])
+        self.weights = np.zeros((len(speeds), self.f.size))  # trapezoid per speed, Hz
+        self.seat_weights = np.zeros((len(speeds), self.f.size))  # with (2 pi f)^4 |Wk|^2
+        for k, (f, _, wk) in enumerate(self.grids):
+            at = slice(k * points, (k + 1) * points)
+            self.weights[k, at] = _trapezoid_weights(f)
+            self.seat_weights[k, at] = self.weights[k, at] * (2 * np.pi * f) ** 4 * wk
         self.evaluations = 0
 
     def metrics(self, scales):
         """(seat a_w per speed (S,), travel rms (S, 4), tire load rms / static (S, 4), sag (4,))."""
         car = scale_suspension(self.params, *scales)
         self.evaluations += 1
-        H_all = road_transmissibility(self.f, car)
-        rows = suspension_rows(car)
-        kt, ct = tire_stiffness(car), tire_damping(car)
-        static = static_wheel_loads(car)
-        seat, travel, tire = [], [], []
-        start = 0
-        for f, S, wk in self.grids:
-            H = H_all[start : start + f.size]
-            start += f.size
-            seat_psd = _quadratic(H[:, :1, :], S)[:, 0]
-            seat.append(np.sqrt(np.trapezoid(seat_psd * (2 * np.pi * f) ** 4 * wk, f)))
-            travel.append(np.sqrt(np.trapezoid(_quadratic(rows @ H, S), f, axis=0)))
-            tires = kt + 1j * 2 * np.pi * f[:, None] * ct
-            F = tires[:, :, None] * (np.eye(4) - H[:, 4:8, :])
-            tire.append(np.sqrt(np.trapezoid(_quadratic(F, S), f, axis=0)) / static)
-        return np.array(seat), np.array(travel), np.array(tire), static_sag(car)
+        s = 2j * np.pi * self.f
+        poles, residues = _modal_outputs(car)
+        outputs = _rows_times(1.0 / (s[:, None] - poles), residues).reshape(-1, 9, 4)
+        tires = tire_stiffness(car) + s[:, None] * tire_damping(car)
+        outputs[:, 5:] = tires[:, :, None] * (np.eye(4) - outputs[:, 5:])  # tire loads, N/m
+        psd = _quadratic(outputs, self.spectrum)  # (F, 9)
+        seat = np.sqrt(self.seat_weights @ psd[:, 0])
+        travel = np.sqrt(self.weights @ psd[:, 1:5])
+        tire = np.sqrt(self.weights @ psd[:, 5:]) / static_wheel_loads(car)
+        return seat, travel, tire, static_sag(car)
 
     def landing(self, scales, height):
         """Peak compression from ride height of each corner landing from `height`, m (4,)."""

@@ -90,3 +90,17 @@ def test_drop_bad_input_names_the_argument():
         drop_test(height=0.1, bump_stops=0.1)
     with pytest.raises(ValueError, match="height"):
         drop_test(height=float("nan"))
+
+
+def test_the_linear_cars_static_stretch_is_the_one_of_its_linear_spring_links():
+    from bajanb.design import scale_suspension
+    from bajanb.droptest import _stop_reference
+    from bajanb.shocks import car_shock_links
+
+    rng = np.random.default_rng(3)
+    for scales in np.exp(rng.uniform(np.log(0.25), np.log(4.0), (200, 4))):
+        car = scale_suspension(bb.BAJA, *scales)
+        for gravity in (bb.GRAVITY, 3.7):
+            links, _, _ = car_shock_links(car, at_static=True, gravity=gravity)
+            expected = -links.spring_travel / np.array([s.motion_ratio for s in links.springs])
+            assert np.array_equal(_stop_reference(car, None, None, gravity), expected)

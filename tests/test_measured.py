@@ -9,6 +9,7 @@ import pytest
 from bajanb import BAJA, ConvergenceError, spectral_response, static_wheel_loads
 from bajanb.comfort import crest_factor, mtvv, rms, vdv, weight
 from bajanb.design import coilover_margins, scale_suspension, spring_check
+from bajanb.fullcar import suspension_rows, tire_damping, tire_stiffness
 from bajanb.measured import (
     LOG_CHANNELS,
     SCALE_NAMES,
@@ -30,7 +31,8 @@ from bajanb.measured import (
     write_log,
 )
 from bajanb.road import CLASS_BOUNDS, CLASSES, road_profile
-from bajanb.setup_optimisation import DEFAULT_LIMITS, _SetupProblem
+from bajanb.setup_optimisation import DEFAULT_LIMITS, _quadratic, _SetupProblem
+from bajanb.spectral import road_transmissibility
 
 
 def write(tmp_path, text, name="log.csv"):
@@ -488,6 +490,40 @@ def test_the_fast_ride_model_is_spectral_response():
         assert np.allclose(travel[k], reference.suspension_travel_rms, rtol=1e-4)
         assert np.allclose(tire[k], reference.tire_load_rms / static_wheel_loads(), rtol=1e-4)
     assert np.allclose(sag, static_sag(BAJA))
+
+
+def _metrics_by_solving(model, scales):
+    """_RideModel.metrics the direct way: road_transmissibility's solve at each frequency."""
+    car = scale_suspension(model.params, *scales)
+    H_all = road_transmissibility(model.f, car)
+    kt, ct = tire_stiffness(car), tire_damping(car)
+    seat, travel, tire, start = [], [], [], 0
+    for f, S, wk in model.grids:
+        H = H_all[start : start + f.size]
+        start += f.size
+        seat_psd = _quadratic(H[:, :1, :], S)[:, 0]
+        seat.append(np.sqrt(np.trapezoid(seat_psd * (2 * np.pi * f) ** 4 * wk, f)))
+        travel.append(np.sqrt(np.trapezoid(_quadratic(suspension_rows(car) @ H, S), f, axis=0)))
+        F = (kt + 2j * np.pi * f[:, None] * ct)[:, :, None] * (np.eye(4) - H[:, 4:8, :])
+        tire.append(np.sqrt(np.trapezoid(_quadratic(F, S), f, axis=0)) / static_wheel_loads(car))
+    return np.array(seat), np.array(travel), np.array(tire), static_sag(car)
+
+
+@pytest.mark.parametrize(
+    "scales",
+    [
+        (1, 1, 1, 1),
+        (0.25, 0.25, 4, 4),
+        (4, 4, 0.25, 0.25),
+        (4, 0.25, 0.25, 4),
+        (1.3, 0.8, 0.7, 1.2),
+    ],
+)
+def test_the_modal_ride_model_is_the_solved_transmissibility_to_1e_11(scales):
+    model = _RideModel("D", [4.0, 12.0], BAJA, 300)
+    fast = model.metrics(np.array(scales, dtype=float))
+    for got, expected in zip(fast, _metrics_by_solving(model, scales), strict=True):
+        assert np.allclose(got, expected, rtol=1e-11, atol=0.0)
 
 
 def test_static_sag_carries_the_sprung_weight():
