@@ -25,7 +25,7 @@ import scipy.optimize
 
 from .comfort import rms, weight, weighting_response
 from .design import coilover_margins, scale_suspension, spring_check
-from .droptest import bottom_out_height, drop_test
+from .droptest import _stop_reference, bottom_out_height, drop_test
 from .fullcar import (
     BAJA,
     GRAVITY,
@@ -189,6 +189,70 @@ def _modal_outputs(car):
     return poles, (outputs.T[:, :, None] * inputs[:, None, :]).reshape(16, 36)
 
 
+def _contact_step(M, C, K, load, dt, u, v, a):
+    """One average-acceleration Newmark step of M a + C v + K u = load, (u, v, a) (8,) each."""
+    c0, c1 = 4 / dt**2, 2 / dt
+    effective = K + c0 * M + c1 * C
+    history = M @ (c0 * u + (4 / dt) * v + a) + C @ (c1 * u + v)
+    u_next = np.linalg.solve(effective, load + history)
+    a_next = c0 * (u_next - u) - (4 / dt) * v - a
+    return u_next, v + dt / 2 * (a + a_next)
+
+
+def _landing_on_four_tires(car, height, duration, dt):
+    """Peak compression of :func:`~bajanb.droptest.drop_test`'s landing by its closed form, m.
+
+    The car falls freely (every spring at its free length) until the step whose wheels
+    are below the ground; from there, while every tire pushes, the car is the linear
+    8-DoF one of :func:`bajanb.fullcar.matrices` under its weight, and average-acceleration
+    Newmark is the trapezoidal rule on x = (u, v): x[m] - x* = V diag(mu^m) V^-1 (x[0] -
+    x*) with mu = (1 + dt lambda / 2) / (1 - dt lambda / 2) of the poles lambda (x* the
+    equilibrium on the tires), the same steps as drop_test's.
+
+    Parameters
+    ----------
+    car : FullCarParameters
+    height, duration, dt : float
+        As in drop_test, m, s, s.
+
+    Returns
+    -------
+    ndarray, shape (4,), or None
+        The largest compression from the static ride position over drop_test's steps,
+        FR, FL, RL, RR, m; None when a tire leaves the ground (or does not land) within
+        `duration`: then only drop_test's unilateral tires give it.
+    """
+    steps = round(duration / dt)
+    fall = height - GRAVITY * (np.arange(steps) * dt) ** 2 / 2  # free fall, m
+    if not np.any(fall < 0):
+        return None
+    j = int(np.argmax(fall < 0)) - 1  # the last step in the air
+    M, C, K = matrices(car)
+    translations = np.array([0, 1, 4, 5, 6, 7])
+    load, u, v, a = np.zeros(8), np.zeros(8), np.zeros(8), np.zeros(8)
+    load[translations] = -np.diag(M)[translations] * GRAVITY
+    u[translations], v[translations], a[translations] = fall[j], -GRAVITY * j * dt, -GRAVITY
+    u, v = _contact_step(M, C, K, load, dt, u, v, a)
+    state = np.zeros((16, 16))
+    state[:8, 8:] = np.eye(8)
+    state[8:, :8] = -np.linalg.solve(M, K)
+    state[8:, 8:] = -np.linalg.solve(M, C)
+    poles, V = np.linalg.eig(state)
+    rest = np.linalg.solve(K, load)
+    amplitudes = np.linalg.solve(V, np.concatenate([u - rest, v]))
+    mu = (1 + dt * poles / 2) / (1 - dt * poles / 2)
+    powers = mu ** np.arange(steps - 1 - j)[:, None] * amplitudes  # (steps - 1 - j, 16)
+    rows = suspension_rows(car)
+    wheels = np.real(powers @ V[[4, 5, 6, 7, 12, 13, 14, 15]].T)
+    wheels[:, :4] += rest[4:8]
+    pushing = -tire_stiffness(car) * wheels[:, :4] - tire_damping(car) * wheels[:, 4:]
+    if not (np.all(wheels[:, :4] < 0) and np.all(pushing > 0)):
+        return None
+    stretch = np.real(powers @ (rows @ V[:8]).T) + rows @ rest
+    reference = _stop_reference(car, None, None, GRAVITY)
+    return np.maximum(reference, (reference - stretch).max(axis=0))
+
+
 class _RideModel:
     """Seat a_w, travel and tire-load r.m.s. of a car over several speeds (internal, fast).
 
@@ -235,6 +299,9 @@ class _RideModel:
         """Peak compression from ride height of each corner landing from `height`, m (4,)."""
         car = scale_suspension(self.params, *scales)
         duration = np.sqrt(2 * height / GRAVITY) + 0.4  # the peak: within 0.3 s of landing
+        peak = _landing_on_four_tires(car, height, duration, LANDING_DT)
+        if peak is not None:
+            return np.maximum(peak, 0.0)
         try:
             run = drop_test(car, height, duration, LANDING_DT)
         except ConvergenceError:  # a hard landing: Newton-Raphson wants shorter steps

@@ -9,6 +9,7 @@ import pytest
 from bajanb import BAJA, ConvergenceError, spectral_response, static_wheel_loads
 from bajanb.comfort import crest_factor, mtvv, rms, vdv, weight
 from bajanb.design import coilover_margins, scale_suspension, spring_check
+from bajanb.droptest import drop_test
 from bajanb.fullcar import suspension_rows, tire_damping, tire_stiffness
 from bajanb.measured import (
     LOG_CHANNELS,
@@ -31,7 +32,13 @@ from bajanb.measured import (
     write_log,
 )
 from bajanb.road import CLASS_BOUNDS, CLASSES, road_profile
-from bajanb.setup_optimisation import DEFAULT_LIMITS, _quadratic, _SetupProblem
+from bajanb.setup_optimisation import (
+    DEFAULT_LIMITS,
+    LANDING_DT,
+    _landing_on_four_tires,
+    _quadratic,
+    _SetupProblem,
+)
 from bajanb.spectral import road_transmissibility
 
 
@@ -524,6 +531,27 @@ def test_the_modal_ride_model_is_the_solved_transmissibility_to_1e_11(scales):
     fast = model.metrics(np.array(scales, dtype=float))
     for got, expected in zip(fast, _metrics_by_solving(model, scales), strict=True):
         assert np.allclose(got, expected, rtol=1e-11, atol=0.0)
+
+
+def test_the_closed_form_landing_is_drop_tests_while_the_tires_push():
+    rng = np.random.default_rng(11)
+    kept = left = 0
+    for k, scales in enumerate(np.exp(rng.uniform(np.log(0.25), np.log(1.5), (40, 4)))):
+        car = scale_suspension(BAJA, *scales)
+        height = (0.6, 0.3, 0.0, 1.2)[k % 4]
+        duration = np.sqrt(2 * height / 9.80665) + 0.4
+        fast = _landing_on_four_tires(car, height, duration, LANDING_DT)
+        run = drop_test(car, height, duration, LANDING_DT)
+        after = run.t > run.first_contact + LANDING_DT
+        if fast is None:  # a tire leaves the ground (or the step holds no consistent set)
+            left += 1
+            assert np.any(run.tire_force[after] == 0.0)
+            continue
+        kept += 1
+        peak = run.compression.max(axis=0)
+        assert np.all(run.tire_force[after] > 0)
+        assert np.allclose(fast, peak, rtol=0.0, atol=1e-9 * max(np.abs(peak).max(), 1e-3))
+    assert kept >= 10 and left >= 5
 
 
 def test_static_sag_carries_the_sprung_weight():
