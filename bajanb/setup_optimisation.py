@@ -256,8 +256,10 @@ def _landing_on_four_tires(car, height, duration, dt):
 class _RideModel:
     """Seat a_w, travel and tire-load r.m.s. of a car over several speeds (internal, fast).
 
-    The transmissibility is the sum over modes of :func:`_modal_outputs` (within 1e-12 of
-    :func:`bajanb.spectral.road_transmissibility`), integrated by the trapezoidal rule.
+    The transmissibility is the sum over modes of :func:`_modal_outputs` (the metrics
+    within 1e-11 of those from :func:`bajanb.spectral.road_transmissibility`'s solve),
+    integrated by the trapezoidal rule; the landing is :func:`_landing_on_four_tires`
+    while every tire pushes, :func:`bajanb.droptest.drop_test` otherwise.
     """
 
     def __init__(self, road, speeds, params, points):
