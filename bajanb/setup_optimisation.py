@@ -127,6 +127,32 @@ def _quadratic(T, S):
     return np.real(np.sum((T @ S) * np.conj(T), axis=-1))
 
 
+def _track_factors(S):
+    """gd, root, delay (F,) of S = gd D [[1, root], [root, 1]] D^H (wheel_input_spectrum's form).
+
+    D takes the right and left tracks to the wheels FR, FL, RL, RR: 1 on FR and FL, the
+    rear's delay on RR and RL; gd is a track's PSD (m^2/Hz) and root the square root of
+    the two tracks' coherence.
+    """
+    gd = np.real(S[:, 0, 0])
+    inside = gd > 0
+    safe = np.where(inside, gd, 1.0)
+    root = np.where(inside, np.real(S[:, 1, 0]) / safe, 0.0)
+    delay = np.where(inside, S[:, 3, 0] / safe, 1.0)
+    return gd, root, delay
+
+
+def _quadratic_on_tracks(T, factors):
+    """:func:`_quadratic` (T S T^H's diagonal, (F, P)) for S given by :func:`_track_factors`."""
+    gd, root, delay = factors
+    right = T[..., 0] + delay[:, None] * T[..., 3]
+    left = T[..., 1] + delay[:, None] * T[..., 2]
+    both = np.real(right * np.conj(left))
+    return gd[:, None] * (
+        right.real**2 + right.imag**2 + left.real**2 + left.imag**2 + 2 * root[:, None] * both
+    )
+
+
 def _trapezoid_weights(f):
     """Weights w (F,) with w @ y = np.trapezoid(y, f), in Hz."""
     half = np.diff(f) / 2
@@ -273,7 +299,7 @@ class _RideModel:
             wk = np.abs(weighting_response(f, "Wk")) ** 2
             self.grids.append((f, S, wk))
         self.f = np.concatenate([g[0] for g in self.grids])
-        self.spectrum = np.concatenate([g[1] for g in self.grids])
+        self.tracks = _track_factors(np.concatenate([g[1] for g in self.grids]))
         self.weights = np.zeros((len(speeds), self.f.size))  # trapezoid per speed, Hz
         self.seat_weights = np.zeros((len(speeds), self.f.size))  # with (2 pi f)^4 |Wk|^2
         for k, (f, _, wk) in enumerate(self.grids):
@@ -291,7 +317,7 @@ class _RideModel:
         outputs = _rows_times(1.0 / (s[:, None] - poles), residues).reshape(-1, 9, 4)
         tires = tire_stiffness(car) + s[:, None] * tire_damping(car)
         outputs[:, 5:] = tires[:, :, None] * (np.eye(4) - outputs[:, 5:])  # tire loads, N/m
-        psd = _quadratic(outputs, self.spectrum)  # (F, 9)
+        psd = _quadratic_on_tracks(outputs, self.tracks)  # (F, 9)
         seat = np.sqrt(self.seat_weights @ psd[:, 0])
         travel = np.sqrt(self.weights @ psd[:, 1:5])
         tire = np.sqrt(self.weights @ psd[:, 5:]) / static_wheel_loads(car)

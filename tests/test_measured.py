@@ -37,9 +37,11 @@ from bajanb.setup_optimisation import (
     LANDING_DT,
     _landing_on_four_tires,
     _quadratic,
+    _quadratic_on_tracks,
     _SetupProblem,
+    _track_factors,
 )
-from bajanb.spectral import road_transmissibility
+from bajanb.spectral import road_transmissibility, wheel_input_spectrum
 
 
 def write(tmp_path, text, name="log.csv"):
@@ -531,6 +533,18 @@ def test_the_modal_ride_model_is_the_solved_transmissibility_to_1e_11(scales):
     fast = model.metrics(np.array(scales, dtype=float))
     for got, expected in zip(fast, _metrics_by_solving(model, scales), strict=True):
         assert np.allclose(got, expected, rtol=1e-11, atol=0.0)
+
+
+@pytest.mark.parametrize("wheelbase", [1.4, 0.0])
+def test_the_quadratic_on_the_two_tracks_is_the_one_on_the_wheel_spectrum(wheelbase):
+    f = np.geomspace(0.01, 80.0, 400)  # beyond the road band too (gd = 0 there)
+    S = wheel_input_spectrum(f, 9.0, "D", wheelbase)
+    rng = np.random.default_rng(2)
+    T = rng.standard_normal((f.size, 9, 4)) + 1j * rng.standard_normal((f.size, 9, 4))
+    expected = _quadratic(T, S)
+    got = _quadratic_on_tracks(T, _track_factors(S))
+    assert np.allclose(got, expected, rtol=1e-12, atol=1e-15 * np.abs(expected).max())
+    assert np.all(got[f > 2.83 * 9.0] == 0.0)  # above the ISO band: no road
 
 
 def test_the_closed_form_landing_is_drop_tests_while_the_tires_push():
