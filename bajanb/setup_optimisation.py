@@ -25,7 +25,7 @@ import scipy.optimize
 
 from .comfort import rms, weight, weighting_response
 from .design import coilover_margins, scale_suspension, spring_check
-from .droptest import bottom_out_height, drop_test
+from .droptest import _stop_reference, bottom_out_height, drop_test
 from .fullcar import (
     BAJA,
     GRAVITY,
@@ -40,7 +40,7 @@ from .identification import SCALE_NAMES
 from .logs import _band, _positive
 from .road import ISO_BAND, _array, _real, _whole, roughness_coefficient
 from .simulation import simulate
-from .spectral import road_transmissibility, wheel_input_spectrum
+from .spectral import wheel_input_spectrum
 from .wheelhop import ConvergenceError
 
 # --------------------------------------------------------------------------- setup
@@ -127,8 +127,166 @@ def _quadratic(T, S):
     return np.real(np.sum((T @ S) * np.conj(T), axis=-1))
 
 
+def _track_factors(S):
+    """gd, root, delay (F,) of S = gd D [[1, root], [root, 1]] D^H (wheel_input_spectrum's form).
+
+    D takes the right and left tracks to the wheels FR, FL, RL, RR: 1 on FR and FL, the
+    rear's delay on RR and RL; gd is a track's PSD (m^2/Hz) and root the square root of
+    the two tracks' coherence.
+    """
+    gd = np.real(S[:, 0, 0])
+    inside = gd > 0
+    safe = np.where(inside, gd, 1.0)
+    root = np.where(inside, np.real(S[:, 1, 0]) / safe, 0.0)
+    delay = np.where(inside, S[:, 3, 0] / safe, 1.0)
+    return gd, root, delay
+
+
+def _quadratic_on_tracks(T, factors):
+    """:func:`_quadratic` (T S T^H's diagonal, (F, P)) for S given by :func:`_track_factors`."""
+    gd, root, delay = factors
+    right = T[..., 0] + delay[:, None] * T[..., 3]
+    left = T[..., 1] + delay[:, None] * T[..., 2]
+    both = np.real(right * np.conj(left))
+    return gd[:, None] * (
+        right.real**2 + right.imag**2 + left.real**2 + left.imag**2 + 2 * root[:, None] * both
+    )
+
+
+def _trapezoid_weights(f):
+    """Weights w (F,) with w @ y = np.trapezoid(y, f), in Hz."""
+    half = np.diff(f) / 2
+    weights = np.zeros(f.size)
+    weights[:-1] += half
+    weights[1:] += half
+    return weights
+
+
+ROWS_PER_PRODUCT = 64
+"""Rows of each complex matrix product in :func:`_rows_times` (OpenBLAS threads a complex
+product of more rows, which is many times slower on a busy machine)."""
+
+
+def _rows_times(a, b):
+    """a @ b for complex a (F, k) and b (k, m), as a stack of small products, shape (F, m)."""
+    blocks = -(-a.shape[0] // ROWS_PER_PRODUCT)
+    padded = np.zeros((blocks * ROWS_PER_PRODUCT, a.shape[1]), dtype=complex)
+    padded[: a.shape[0]] = a
+    product = padded.reshape(blocks, ROWS_PER_PRODUCT, -1) @ b
+    return product.reshape(-1, b.shape[1])[: a.shape[0]]
+
+
+def _modal_outputs(car):
+    """Poles and modal residues of the seat, the suspensions and the wheels per road input.
+
+    The state-space form x' = A x of the 8-DoF car (x = (z, z')) has eigenvalues
+    lambda_k and right eigenvectors V, so (s^2 M + s C + K)^-1 = V_z diag(1 / (s -
+    lambda_k)) (V^-1)_z' M^-1; with the tire coupling k_t + s c_t on the wheel rows, and
+    since sum_k V_z,k (V^-1)_k,z' = 0,
+
+        H(s) = sum_k R_k / (s - lambda_k),   R_k = V_z,k (V^-1)_k,z' M^-1 E (k_t + lambda_k c_t),
+
+    the transmissibility of :func:`bajanb.spectral.road_transmissibility` as a sum over
+    the 16 modes (s = i 2 pi f).
+
+    Parameters
+    ----------
+    car : FullCarParameters
+
+    Returns
+    -------
+    poles : ndarray of complex, shape (16,)
+        lambda_k, 1/s.
+    residues : ndarray of complex, shape (16, 36)
+        R_k of the 9 outputs (seat z1, the suspensions FR, FL, RL, RR of
+        :func:`bajanb.fullcar.suspension_rows`, the wheels z5..z8) per road input FR, FL,
+        RL, RR, flattened output-major; m/m per s.
+    """
+    M, C, K = matrices(car)
+    mass = np.diag(M)
+    state = np.zeros((16, 16))
+    state[:8, 8:] = np.eye(8)
+    state[8:, :8] = -K / mass[:, None]
+    state[8:, 8:] = -C / mass[:, None]
+    poles, V = np.linalg.eig(state)
+    to_wheels = np.linalg.inv(V)[:, 12:16] / mass[4:8]  # (V^-1)_k,z' M^-1 E, (16, 4)
+    inputs = to_wheels * (tire_stiffness(car) + poles[:, None] * tire_damping(car))
+    outputs = np.vstack([np.eye(8)[:1], suspension_rows(car), np.eye(8)[4:8]]) @ V[:8]
+    return poles, (outputs.T[:, :, None] * inputs[:, None, :]).reshape(16, 36)
+
+
+def _contact_step(M, C, K, load, dt, u, v, a):
+    """One average-acceleration Newmark step of M a + C v + K u = load, (u, v, a) (8,) each."""
+    c0, c1 = 4 / dt**2, 2 / dt
+    effective = K + c0 * M + c1 * C
+    history = M @ (c0 * u + (4 / dt) * v + a) + C @ (c1 * u + v)
+    u_next = np.linalg.solve(effective, load + history)
+    a_next = c0 * (u_next - u) - (4 / dt) * v - a
+    return u_next, v + dt / 2 * (a + a_next)
+
+
+def _landing_on_four_tires(car, height, duration, dt):
+    """Peak compression of :func:`~bajanb.droptest.drop_test`'s landing by its closed form, m.
+
+    The car falls freely (every spring at its free length) until the step whose wheels
+    are below the ground; from there, while every tire pushes, the car is the linear
+    8-DoF one of :func:`bajanb.fullcar.matrices` under its weight, and average-acceleration
+    Newmark is the trapezoidal rule on x = (u, v): x[m] - x* = V diag(mu^m) V^-1 (x[0] -
+    x*) with mu = (1 + dt lambda / 2) / (1 - dt lambda / 2) of the poles lambda (x* the
+    equilibrium on the tires), the same steps as drop_test's.
+
+    Parameters
+    ----------
+    car : FullCarParameters
+    height, duration, dt : float
+        As in drop_test, m, s, s.
+
+    Returns
+    -------
+    ndarray, shape (4,), or None
+        The largest compression from the static ride position over drop_test's steps,
+        FR, FL, RL, RR, m; None when a tire leaves the ground (or does not land) within
+        `duration`: then only drop_test's unilateral tires give it.
+    """
+    steps = round(duration / dt)
+    fall = height - GRAVITY * (np.arange(steps) * dt) ** 2 / 2  # free fall, m
+    if not np.any(fall < 0):
+        return None
+    j = int(np.argmax(fall < 0)) - 1  # the last step in the air
+    M, C, K = matrices(car)
+    translations = np.array([0, 1, 4, 5, 6, 7])
+    load, u, v, a = np.zeros(8), np.zeros(8), np.zeros(8), np.zeros(8)
+    load[translations] = -np.diag(M)[translations] * GRAVITY
+    u[translations], v[translations], a[translations] = fall[j], -GRAVITY * j * dt, -GRAVITY
+    u, v = _contact_step(M, C, K, load, dt, u, v, a)
+    state = np.zeros((16, 16))
+    state[:8, 8:] = np.eye(8)
+    state[8:, :8] = -np.linalg.solve(M, K)
+    state[8:, 8:] = -np.linalg.solve(M, C)
+    poles, V = np.linalg.eig(state)
+    rest = np.linalg.solve(K, load)
+    amplitudes = np.linalg.solve(V, np.concatenate([u - rest, v]))
+    mu = (1 + dt * poles / 2) / (1 - dt * poles / 2)
+    powers = mu ** np.arange(steps - 1 - j)[:, None] * amplitudes  # (steps - 1 - j, 16)
+    rows = suspension_rows(car)
+    wheels = np.real(powers @ V[[4, 5, 6, 7, 12, 13, 14, 15]].T)
+    wheels[:, :4] += rest[4:8]
+    pushing = -tire_stiffness(car) * wheels[:, :4] - tire_damping(car) * wheels[:, 4:]
+    if not (np.all(wheels[:, :4] < 0) and np.all(pushing > 0)):
+        return None
+    stretch = np.real(powers @ (rows @ V[:8]).T) + rows @ rest
+    reference = _stop_reference(car, None, None, GRAVITY)
+    return np.maximum(reference, (reference - stretch).max(axis=0))
+
+
 class _RideModel:
-    """Seat a_w, travel and tire-load r.m.s. of a car over several speeds (internal, fast)."""
+    """Seat a_w, travel and tire-load r.m.s. of a car over several speeds (internal, fast).
+
+    The transmissibility is the sum over modes of :func:`_modal_outputs` (the metrics
+    within 1e-11 of those from :func:`bajanb.spectral.road_transmissibility`'s solve),
+    integrated by the trapezoidal rule; the landing is :func:`_landing_on_four_tires`
+    while every tire pushes, :func:`bajanb.droptest.drop_test` otherwise.
+    """
 
     def __init__(self, road, speeds, params, points):
         self.params = params
@@ -141,33 +299,37 @@ class _RideModel:
             wk = np.abs(weighting_response(f, "Wk")) ** 2
             self.grids.append((f, S, wk))
         self.f = np.concatenate([g[0] for g in self.grids])
+        self.tracks = _track_factors(np.concatenate([g[1] for g in self.grids]))
+        self.weights = np.zeros((len(speeds), self.f.size))  # trapezoid per speed, Hz
+        self.seat_weights = np.zeros((len(speeds), self.f.size))  # with (2 pi f)^4 |Wk|^2
+        for k, (f, _, wk) in enumerate(self.grids):
+            at = slice(k * points, (k + 1) * points)
+            self.weights[k, at] = _trapezoid_weights(f)
+            self.seat_weights[k, at] = self.weights[k, at] * (2 * np.pi * f) ** 4 * wk
         self.evaluations = 0
 
     def metrics(self, scales):
         """(seat a_w per speed (S,), travel rms (S, 4), tire load rms / static (S, 4), sag (4,))."""
         car = scale_suspension(self.params, *scales)
         self.evaluations += 1
-        H_all = road_transmissibility(self.f, car)
-        rows = suspension_rows(car)
-        kt, ct = tire_stiffness(car), tire_damping(car)
-        static = static_wheel_loads(car)
-        seat, travel, tire = [], [], []
-        start = 0
-        for f, S, wk in self.grids:
-            H = H_all[start : start + f.size]
-            start += f.size
-            seat_psd = _quadratic(H[:, :1, :], S)[:, 0]
-            seat.append(np.sqrt(np.trapezoid(seat_psd * (2 * np.pi * f) ** 4 * wk, f)))
-            travel.append(np.sqrt(np.trapezoid(_quadratic(rows @ H, S), f, axis=0)))
-            tires = kt + 1j * 2 * np.pi * f[:, None] * ct
-            F = tires[:, :, None] * (np.eye(4) - H[:, 4:8, :])
-            tire.append(np.sqrt(np.trapezoid(_quadratic(F, S), f, axis=0)) / static)
-        return np.array(seat), np.array(travel), np.array(tire), static_sag(car)
+        s = 2j * np.pi * self.f
+        poles, residues = _modal_outputs(car)
+        outputs = _rows_times(1.0 / (s[:, None] - poles), residues).reshape(-1, 9, 4)
+        tires = tire_stiffness(car) + s[:, None] * tire_damping(car)
+        outputs[:, 5:] = tires[:, :, None] * (np.eye(4) - outputs[:, 5:])  # tire loads, N/m
+        psd = _quadratic_on_tracks(outputs, self.tracks)  # (F, 9)
+        seat = np.sqrt(self.seat_weights @ psd[:, 0])
+        travel = np.sqrt(self.weights @ psd[:, 1:5])
+        tire = np.sqrt(self.weights @ psd[:, 5:]) / static_wheel_loads(car)
+        return seat, travel, tire, static_sag(car)
 
     def landing(self, scales, height):
         """Peak compression from ride height of each corner landing from `height`, m (4,)."""
         car = scale_suspension(self.params, *scales)
         duration = np.sqrt(2 * height / GRAVITY) + 0.4  # the peak: within 0.3 s of landing
+        peak = _landing_on_four_tires(car, height, duration, LANDING_DT)
+        if peak is not None:
+            return np.maximum(peak, 0.0)
         try:
             run = drop_test(car, height, duration, LANDING_DT)
         except ConvergenceError:  # a hard landing: Newton-Raphson wants shorter steps

@@ -9,6 +9,8 @@ import pytest
 from bajanb import BAJA, ConvergenceError, spectral_response, static_wheel_loads
 from bajanb.comfort import crest_factor, mtvv, rms, vdv, weight
 from bajanb.design import coilover_margins, scale_suspension, spring_check
+from bajanb.droptest import drop_test
+from bajanb.fullcar import suspension_rows, tire_damping, tire_stiffness
 from bajanb.measured import (
     LOG_CHANNELS,
     SCALE_NAMES,
@@ -30,7 +32,16 @@ from bajanb.measured import (
     write_log,
 )
 from bajanb.road import CLASS_BOUNDS, CLASSES, road_profile
-from bajanb.setup_optimisation import DEFAULT_LIMITS, _SetupProblem
+from bajanb.setup_optimisation import (
+    DEFAULT_LIMITS,
+    LANDING_DT,
+    _landing_on_four_tires,
+    _quadratic,
+    _quadratic_on_tracks,
+    _SetupProblem,
+    _track_factors,
+)
+from bajanb.spectral import road_transmissibility, wheel_input_spectrum
 
 
 def write(tmp_path, text, name="log.csv"):
@@ -507,6 +518,73 @@ def test_the_fast_ride_model_is_spectral_response():
         assert np.allclose(travel[k], reference.suspension_travel_rms, rtol=1e-4)
         assert np.allclose(tire[k], reference.tire_load_rms / static_wheel_loads(), rtol=1e-4)
     assert np.allclose(sag, static_sag(BAJA))
+
+
+def _metrics_by_solving(model, scales):
+    """_RideModel.metrics the direct way: road_transmissibility's solve at each frequency."""
+    car = scale_suspension(model.params, *scales)
+    H_all = road_transmissibility(model.f, car)
+    kt, ct = tire_stiffness(car), tire_damping(car)
+    seat, travel, tire, start = [], [], [], 0
+    for f, S, wk in model.grids:
+        H = H_all[start : start + f.size]
+        start += f.size
+        seat_psd = _quadratic(H[:, :1, :], S)[:, 0]
+        seat.append(np.sqrt(np.trapezoid(seat_psd * (2 * np.pi * f) ** 4 * wk, f)))
+        travel.append(np.sqrt(np.trapezoid(_quadratic(suspension_rows(car) @ H, S), f, axis=0)))
+        F = (kt + 2j * np.pi * f[:, None] * ct)[:, :, None] * (np.eye(4) - H[:, 4:8, :])
+        tire.append(np.sqrt(np.trapezoid(_quadratic(F, S), f, axis=0)) / static_wheel_loads(car))
+    return np.array(seat), np.array(travel), np.array(tire), static_sag(car)
+
+
+@pytest.mark.parametrize(
+    "scales",
+    [
+        (1, 1, 1, 1),
+        (0.25, 0.25, 4, 4),
+        (4, 4, 0.25, 0.25),
+        (4, 0.25, 0.25, 4),
+        (1.3, 0.8, 0.7, 1.2),
+    ],
+)
+def test_the_modal_ride_model_is_the_solved_transmissibility_to_1e_11(scales):
+    model = _RideModel("D", [4.0, 12.0], BAJA, 300)
+    fast = model.metrics(np.array(scales, dtype=float))
+    for got, expected in zip(fast, _metrics_by_solving(model, scales), strict=True):
+        assert np.allclose(got, expected, rtol=1e-11, atol=0.0)
+
+
+@pytest.mark.parametrize("wheelbase", [1.4, 0.0])
+def test_the_quadratic_on_the_two_tracks_is_the_one_on_the_wheel_spectrum(wheelbase):
+    f = np.geomspace(0.01, 80.0, 400)  # beyond the road band too (gd = 0 there)
+    S = wheel_input_spectrum(f, 9.0, "D", wheelbase)
+    rng = np.random.default_rng(2)
+    T = rng.standard_normal((f.size, 9, 4)) + 1j * rng.standard_normal((f.size, 9, 4))
+    expected = _quadratic(T, S)
+    got = _quadratic_on_tracks(T, _track_factors(S))
+    assert np.allclose(got, expected, rtol=1e-12, atol=1e-15 * np.abs(expected).max())
+    assert np.all(got[f > 2.83 * 9.0] == 0.0)  # above the ISO band: no road
+
+
+def test_the_closed_form_landing_is_drop_tests_while_the_tires_push():
+    rng = np.random.default_rng(11)
+    kept = left = 0
+    for k, scales in enumerate(np.exp(rng.uniform(np.log(0.25), np.log(1.5), (40, 4)))):
+        car = scale_suspension(BAJA, *scales)
+        height = (0.6, 0.3, 0.0, 1.2)[k % 4]
+        duration = np.sqrt(2 * height / 9.80665) + 0.4
+        fast = _landing_on_four_tires(car, height, duration, LANDING_DT)
+        run = drop_test(car, height, duration, LANDING_DT)
+        after = run.t > run.first_contact + LANDING_DT
+        if fast is None:  # a tire leaves the ground (or the step holds no consistent set)
+            left += 1
+            assert np.any(run.tire_force[after] == 0.0)
+            continue
+        kept += 1
+        peak = run.compression.max(axis=0)
+        assert np.all(run.tire_force[after] > 0)
+        assert np.allclose(fast, peak, rtol=0.0, atol=1e-9 * max(np.abs(peak).max(), 1e-3))
+    assert kept >= 10 and left >= 5
 
 
 def test_static_sag_carries_the_sprung_weight():
