@@ -1727,8 +1727,80 @@ def test_07_damper_against_spring_at_the_pitch_resonance():
             ]
         )
     assert np.all((0.6 < ratio[0.5]) & (ratio[0.5] < 1.3))  # "about 1 halved"
-    assert np.all((1.8 < ratio[1.0]) & (ratio[1.0] < 3.2))  # "2 to 3 at Table 2's damping"
+    assert np.all((1.8 < ratio[1.0]) & (ratio[1.0] < 3.2))  # "about 2 to 3 at Table 2's damping"
     assert np.all((4.0 < ratio[2.0]) & (ratio[2.0] < 7.0))  # "4 to 7 doubled"
+
+
+def _07_weighted_bands(result, bands):
+    """m/s^2: the seat's Wk-weighted r.m.s. in each (lo, hi) band of a spectral response."""
+    psd = result.acceleration_psd[:, 0] * np.abs(bb.weighting_response(result.f, "Wk")) ** 2
+    inside = [(result.f >= lo) & (result.f <= hi) for lo, hi in bands]
+    return np.array([np.sqrt(np.trapezoid(psd[band], result.f[band])) for band in inside])
+
+
+def test_07_seat_aw_is_a_small_net_of_two_weighted_bands():
+    from bajanb.explorer import car, seat_response
+
+    table2, half = (
+        bb.spectral_response("D", 7.5, params=car(damping_scale=s), curve="Wk") for s in (1.0, 0.5)
+    )
+    aw = [r.weighted_acceleration_rms[0] for r in (table2, half)]
+    # "alone, this record reads Table 2's a_w 5 % high: 1.16 against 1.10 m/s^2"
+    record = seat_response("D", 27.0).seat_weighted_rms
+    assert abs(record - 1.16) < 0.005 and abs(aw[0] - 1.10) < 0.005
+    assert abs(record / aw[0] - 1.05) < 0.01
+    # "that band holds 30 % of a_w^2, 1.5 to 4 Hz 64 %"
+    bands = ((0.0, 1.5), (1.5, 4.0), (4.0, 8.0), (8.0, 20.0))
+    parts = {s: _07_weighted_bands(r, bands) for s, r in ((1.0, table2), (0.5, half))}
+    share = parts[1.0] ** 2 / aw[0] ** 2
+    assert abs(share[1] - 0.64) < 0.005 and abs(share[2] - 0.30) < 0.005
+    # "half the damping moves these two bands in opposite directions; the +1.7 % is their net"
+    assert parts[0.5][1] > parts[1.0][1] and parts[0.5][2] < parts[1.0][2]
+    rise = parts[0.5][1] ** 2 - parts[1.0][1] ** 2
+    fall = parts[1.0][2] ** 2 - parts[0.5][2] ** 2
+    net = aw[1] ** 2 - aw[0] ** 2
+    assert 0 < net < 0.3 * rise and 0 < net < 0.3 * fall  # small against either band's move
+    # "the four bands' squares add up to a_w^2 (0.26^2 + 0.88^2 + 0.60^2 + 0.049^2 = 1.10^2)"
+    assert np.allclose(parts[1.0], [0.26, 0.88, 0.60, 0.049], atol=[0.005, 0.005, 0.005, 0.0005])
+    assert abs(np.sum(parts[1.0] ** 2) / aw[0] ** 2 - 1) < 0.01
+    assert abs(np.sqrt(np.sum(np.array([0.26, 0.88, 0.60, 0.049]) ** 2)) - 1.10) < 0.005
+
+
+def test_07_first_order_cushion_estimate_is_rayleighs_upper_bound():
+    from bajanb.explorer import car
+
+    M, _, K = bb.matrices(bb.BAJA)
+    stiff_K = bb.matrices(car(seat_stiffness_scale=1.25))[2]
+    shape = bb.modal_analysis(M, K).shapes[:, 0]  # Table 2's seat mode
+    quotient = shape @ stiff_K @ shape / (shape @ M @ shape)  # Rayleigh's, in the stiffer car
+    f_quotient = np.sqrt(quotient) / (2 * np.pi)
+    first = bb.modal_analysis(M, K).frequencies[0] * np.sqrt(1 + 0.25 * _07_strain_shares()[0, 0])
+    # "the first-order estimate is Rayleigh's quotient of Table 2's shape in the stiffer car"
+    assert np.isclose(f_quotient, first, rtol=1e-9)
+    lowest = bb.modal_analysis(M, stiff_K).frequencies[0]
+    assert lowest <= f_quotient  # "for the lowest mode ... an upper bound"
+    rng = np.random.default_rng(7)  # any trial shape
+    for trial in rng.standard_normal((20, 8)):
+        assert lowest**2 <= (trial @ stiff_K @ trial / (trial @ M @ trial)) / (2 * np.pi) ** 2
+
+
+def test_07_proportional_damping_keeps_fd_below_fn():
+    M, C, K = bb.matrices(bb.BAJA)
+    modes = bb.damped_modes(M, 0.5 * M + 2e-3 * K, K)  # C = alpha M + beta K
+    under = ~modes.overdamped
+    assert under.any()
+    expected = modes.natural_frequencies * np.sqrt(1 - modes.damping_ratios**2)
+    assert np.allclose(modes.damped_frequencies[under], expected[under], rtol=1e-6)
+    assert np.all(modes.damped_frequencies[under] < modes.natural_frequencies[under])
+    # the course's dampers: the damped pitch resonance above the undamped pitch mode
+    assert bb.damped_modes(M, C, K).damped_frequencies[2] > bb.modal_analysis(M, K).frequencies[2]
+
+
+def test_07_seat_mode_moves_the_body_almost_only_in_bounce():
+    M, C, K = bb.matrices(bb.BAJA)
+    for shapes in (bb.modal_analysis(M, K).shapes, bb.damped_modes(M, C, K).shapes):
+        energy = np.diag(M) * np.abs(shapes[:, 0]) ** 2  # the seat mode's kinetic energy
+        assert energy[2] < 0.05 * energy[1] and energy[3] < 0.05 * energy[1]  # pitch, roll
 
 
 # (end of notebook 07)
