@@ -881,8 +881,9 @@ def _first_heave_notch_at_15():
 @answer(
     "06.2",
     rtol=0.01,
-    hint="how many wavelengths fit the wheelbase when both axles are on crests? Read the damped "
-    "frequency of the mode whose kinetic energy is mostly pitch, as the notebook names modes.",
+    hint="how many wavelengths fit the wheelbase when both axles are at the same height of the "
+    "wave? Read the damped frequency of the mode whose kinetic energy is mostly pitch, as the "
+    "notebook names modes.",
 )
 def _speed_pitch_notch_on_damped_pitch():
     from .fullcar import BAJA, DOF_NAMES, matrices
@@ -898,14 +899,14 @@ def _speed_pitch_notch_on_damped_pitch():
 @answer(
     "06.3",
     rtol=0.02,
-    hint="a 10 m wave is n = 0.1 cycles/m; take the ratio of the two PSDs of the left/right "
-    "section, with gamma of Eq. 3 at that n.",
+    hint="first find the sqrt(gamma) at which the roll/heave PSD ratio of the left/right section "
+    "is 1/2, then the spatial frequency n at which Eq. 3 gives that gamma; a wavelength is 1 / n.",
 )
-def _roll_to_heave_input_at_10_m():
-    from .road import coherence
-
-    root = float(coherence(0.1 * 10.0, 10.0)) ** 0.5  # n = 0.1 cycles/m at any speed
-    return (1 - root) / (1 + root)  # dimensionless
+def _wavelength_where_roll_is_half_heave():
+    root = (1 - 0.5) / (1 + 0.5)  # sqrt(gamma) with (1 - root) / (1 + root) = 1/2
+    cutoff = 0.2  # cycles/m: v_l of Eq. 3
+    n_half = cutoff * (1 / root**2 - 1) ** 0.5  # gamma = v_l^2 / (v_l^2 + n^2), solved for n
+    return 1 / n_half  # m
 
 
 @answer(

@@ -1271,6 +1271,46 @@ def test_06_three_overdamped_pairs_join_a_slow_body_root_to_a_fast_wheel_root():
     assert body_wheel == [True, True, True, False]  # mode 8 pairs two wheel roots
 
 
+def test_06_the_delayed_seat_peak_is_the_heave_filter_plus_a_little_pitch():
+    f, wb = np.geomspace(0.2, 30.0, 3000), bb.BAJA.wheelbase
+    H = bb.road_transmissibility(f, bb.BAJA)
+    front, rear = H[:, 0, 0] + H[:, 0, 1], H[:, 0, 2] + H[:, 0, 3]  # the seat, per axle
+    lag = np.exp(-2j * np.pi * f * wb / 10.0)
+    delayed, together = front + rear * lag, front + rear
+    heave_part = (front + rear) / 2 * (1 + lag)  # what the heave filter passes
+    pitch_part = (front - rear) / 2 * (1 - lag)  # the pitch input, through unequal axles
+    assert np.allclose(heave_part + pitch_part, delayed)
+    k = np.abs(delayed).argmax()  # 1.83 Hz
+    assert np.isclose(abs(heave_part[k]), abs(np.cos(np.pi * f[k] * wb / 10.0) * together[k]))
+    assert abs(pitch_part[k]) > 0.1 * abs(together[k])  # the front and rear differ at the seat
+    assert round(abs(delayed[k] / together[k]), 2) == 0.72  # "0.72 of the dashed one"
+    assert round(abs(np.cos(np.pi * f[k] * wb / 10.0)), 2) == 0.69  # "the small rest": 0.03
+
+
+def test_06_exercise_3_roll_is_half_the_heave_input_at_a_wave_shorter_than_the_cut_off():
+    from bajanb.exercises import ANSWERS
+
+    wavelength = ANSWERS["06.3"].compute()
+    S = wheel_input_spectrum([10.0 / wavelength], 10.0, "C", bb.BAJA.wheelbase)[0]
+    same, other = S[0, 0].real, S[0, 1].real
+    assert np.isclose((same - other) / (same + other), 0.5, rtol=1e-9)
+    assert wavelength < 1 / 0.2  # "shorter than the cut-off's 5 m"
+
+
+def test_06_total_variance_per_unit_speed_sets_the_local_exponent_5_to_7_m_s():
+    r5, r7 = spectral_response("C", 5.0), spectral_response("C", 7.0)
+    total = (r7.acceleration_rms[0] ** 2 / 7.0) / (r5.acceleration_rms[0] ** 2 / 5.0)
+    local = np.log(r7.acceleration_rms[0] / r5.acceleration_rms[0]) / np.log(1.4)
+    assert np.isclose(local, (1 + np.log(total) / np.log(1.4)) / 2)
+    assert round(total, 3) == 0.945 and round((1 + np.log(0.945) / np.log(1.4)) / 2, 2) == 0.42
+    above = r5.f >= 5.0  # "the small rest above 5 Hz (1 %, x2.73)"
+    above7 = r7.f >= 5.0
+    rest5 = np.trapezoid(r5.acceleration_psd[above, 0], r5.f[above])
+    rest7 = np.trapezoid(r7.acceleration_psd[above7, 0], r7.f[above7])
+    assert round(100 * rest5 / r5.acceleration_rms[0] ** 2) == 1
+    assert round((rest7 / 7.0) / (rest5 / 5.0), 2) == 2.73
+
+
 # (end of notebook 06)
 
 
