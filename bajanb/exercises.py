@@ -987,9 +987,8 @@ def _lowest_aw_with_soft_cushion():
 @answer(
     "07.2",
     rtol=0.02,
-    hint="one class smoother halves every r.m.s. (a linear model), but the 27 -> 54 km/h ratio "
-    "printed above is Table 2's dampers': ask the frequency domain for the seat's Wk-weighted "
-    "a_w of the car with its dampers doubled (54 km/h is 15 m/s)",
+    hint="ask the frequency domain (no random record) for the seat's Wk-weighted a_w of the car "
+    "with its dampers doubled, on class C at 54 km/h (15 m/s)",
 )
 def _class_c_aw_at_54_kmh_dampers_doubled():
     from .explorer import car

@@ -1748,6 +1748,12 @@ def test_07_printed_readings_in_the_damping_section():
 
     rigid_f, rigid_names = mode_names(car(stiffness_scale=1e3))
     assert abs(rigid_f[rigid_names.index("pitch")] - 5.36) < 0.005  # the printed rigid pitch
+    rigid_roll = rigid_f[rigid_names.index("roll")]
+    assert abs(rigid_roll - 5.75) < 0.005  # "roll 5.75 Hz"
+    # "doubled, they are at 5.15 and 5.54 Hz already", below the rigid pitch and roll
+    doubled = bb.damped_modes(*bb.matrices(car(damping_scale=2.0))).damped_frequencies[2:4]
+    assert np.allclose(doubled, [5.15, 5.54], atol=0.005)
+    assert doubled[0] < 5.36 and doubled[1] < rigid_roll
     same = [bb.spectral_response("D", v, cutoff=1e3).acceleration_rms[0] for v in (7.5, 15.0)]
     assert abs(same[1] / same[0] - 2.10) < 0.005  # "the ratio is still x 2.10"
     assert abs(100 * bb.lift_off_probability("E", 60 / 3.6).max() - 19.9) < 0.05  # "19.9 % there"
@@ -1767,7 +1773,8 @@ def test_07_damper_against_spring_at_the_pitch_resonance():
             ]
         )
     assert np.all((0.6 < ratio[0.5]) & (ratio[0.5] < 1.3))  # "about 1 halved"
-    assert np.all((1.8 < ratio[1.0]) & (ratio[1.0] < 3.2))  # "about 2 to 3 at Table 2's damping"
+    # "about 2 (rear) and 3 (front) at Table 2's damping"
+    assert abs(ratio[1.0][0] - 3.0) < 0.2 and abs(ratio[1.0][1] - 2.0) < 0.2
     assert np.all((4.0 < ratio[2.0]) & (ratio[2.0] < 7.0))  # "4 to 7 doubled"
 
 
@@ -1841,6 +1848,73 @@ def test_07_seat_mode_moves_the_body_almost_only_in_bounce():
     for shapes in (bb.modal_analysis(M, K).shapes, bb.damped_modes(M, C, K).shapes):
         energy = np.diag(M) * np.abs(shapes[:, 0]) ** 2  # the seat mode's kinetic energy
         assert energy[2] < 0.05 * energy[1] and energy[3] < 0.05 * energy[1]  # pitch, roll
+
+
+def test_07_the_worst_tire_is_the_front_left_and_its_gaussian_tail():
+    from bajanb.explorer import car
+    from bajanb.fullcar import static_wheel_loads
+
+    static = static_wheel_loads(bb.BAJA)
+    sigma = [
+        bb.spectral_response("D", 7.5, params=car(damping_scale=s)).tire_load_rms for s in (1, 0.5)
+    ]
+    pulls = [bb.lift_off_probability("D", 7.5, params=car(damping_scale=s)) for s in (1, 0.5)]
+    worst = int(np.argmax(pulls[0]))
+    assert worst == 1 == int(np.argmax(pulls[1]))  # "the front-left here", at both settings
+    assert int(np.argmax(sigma[0])) != worst  # the largest r.m.s. is a rear tire's, not the worst
+    assert static[0:2].max() < static[2:4].min()  # "the lighter front axle"
+    assert abs(static[worst] - 629) < 0.5  # "its static load, 629 N"
+    assert abs(sigma[0][worst] - 243) < 0.5 and abs(sigma[1][worst] - 199) < 0.5
+    assert abs(100 * (1 - sigma[1][worst] / sigma[0][worst]) - 18) < 0.5  # "falls 18 %"
+    ratio = [static[worst] / s[worst] for s in sigma]
+    assert np.allclose(ratio, [2.59, 3.16], atol=0.005)  # "2.59 r.m.s. ... 3.16 away"
+    assert abs(100 * (1 - pulls[1][worst] / pulls[0][worst]) - 84) < 0.5  # "by 84 %"
+    assert np.allclose(
+        100 * np.array([pulls[0][worst], pulls[1][worst]]), [0.485, 0.078], atol=5e-4
+    )
+
+
+def test_07_one_wheel_zeta_and_the_overdamped_wheel_modes():
+    from bajanb.explorer import car
+
+    def one_wheel(p, axle):  # c / (2 sqrt(k m)), spring and tire together, body fixed
+        c = getattr(p, f"{axle}_suspension_damping") + getattr(p, f"{axle}_tire_damping")
+        k = getattr(p, f"{axle}_suspension_stiffness") + getattr(p, f"{axle}_tire_stiffness")
+        return c / (2 * np.sqrt(k * getattr(p, f"{axle}_wheel_mass")))
+
+    table2, half = car(), car(damping_scale=0.5)
+    zeta = [one_wheel(p, axle) for p in (table2, half) for axle in ("front", "rear")]
+    assert np.allclose(zeta, [1.16, 1.03, 0.63, 0.56], atol=0.005)
+    assert 1 < zeta[1] < 1.05  # "the rear only just past critical"
+    modes = [bb.damped_modes(*bb.matrices(p)) for p in (table2, half)]
+    assert modes[0].overdamped[4:].all() and not modes[1].overdamped[4:].any()
+    assert np.all(np.isreal(modes[0].eigenvalues[np.abs(modes[0].eigenvalues.imag) < 1e-9]))
+    assert abs(modes[1].damping_ratios[4:].min() - 0.60) < 0.005  # "halved, smallest zeta 0.60"
+
+
+def test_07_psd_dips_are_the_wheelbase_zeros():
+    tau = bb.BAJA.wheelbase / 7.5
+    assert abs(tau - 0.187) < 0.0005  # "tau = l/v = 0.187 s"
+    zeros = [(2 * k + 1) / (2 * tau) for k in range(3)]
+    assert np.allclose(zeros, [2.7, 8.0, 13.4], atol=0.05)
+    # the identity: |1 + exp(-i w tau)|^2 / 4 = cos^2(pi f tau)
+    f = np.linspace(0.0, 20.0, 201)
+    lhs = np.abs(1 + np.exp(-2j * np.pi * f * tau)) ** 2 / 4
+    assert np.allclose(lhs, np.cos(np.pi * f * tau) ** 2, atol=1e-12)
+    for scale in (1.0, 0.5):  # "dips near 8 and 13.4 Hz", both curves of the figure
+        r = bb.spectral_response("D", 7.5, params=bb.explorer.car(damping_scale=scale))
+        psd = r.acceleration_psd[:, 0]
+        for lo, hi, near in ((7.0, 9.5, 8.0), (12.5, 14.5, 13.4)):
+            band = (r.f > lo) & (r.f < hi)
+            assert abs(r.f[band][np.argmin(psd[band])] - near) < 0.3
+
+
+def test_07_rear_hop_pair_splits_by_under_0_01_hz():
+    from bajanb.explorer import mode_names
+
+    frequencies, names = mode_names()
+    assert 0.06 < frequencies[5] - frequencies[4] < 0.08  # front pair, 11.928 and 11.995
+    assert 0.0005 < frequencies[7] - frequencies[6] < 0.01  # rear pair, 14.210 and 14.212
 
 
 # (end of notebook 07)
