@@ -1400,6 +1400,34 @@ def test_06_exercise_4_wk_passes_half_at_1_to_2_hz_and_all_at_4_to_8_hz():
     assert np.all(np.abs(low - 0.5) < 0.05) and np.all(np.abs(high - 1.0) < 0.1)
 
 
+def test_06_at_20_m_s_the_first_heave_notch_empties_5_to_9_hz_below_the_10_m_s_curve():
+    slow, fast = spectral_response("C", 10.0), spectral_response("C", 20.0)
+    band = (fast.f >= 5.0) & (fast.f <= 9.0)
+    below = fast.acceleration_psd[band, 0] < np.interp(
+        fast.f[band], slow.f, slow.acceleration_psd[:, 0]
+    )
+    assert np.all(below)  # "between about 5 and 9 Hz the 20 m/s curve lies below"
+    notch = 20.0 / (2 * bb.BAJA.wheelbase)
+    assert np.isclose(notch, 10.0 / bb.BAJA.wheelbase) and abs(notch - 7.13) < 0.005
+
+
+def test_06_exercise_4_wk_band_2_5_to_5_hz_gains_most_and_5_to_8_hz_collapses():
+    from bajanb.comfort import weighting_response
+
+    def weighted(result, low, high):
+        inside = (result.f >= low) & (result.f <= high)
+        wk = np.abs(weighting_response(result.f[inside], "Wk")) ** 2
+        return np.trapezoid(wk * result.acceleration_psd[inside, 0], result.f[inside])
+
+    r10, r20 = spectral_response("C", 10.0), spectral_response("C", 20.0)
+    gain = {
+        b: (weighted(r20, *b) / 20.0) / (weighted(r10, *b) / 10.0)
+        for b in ((0.0, 2.5), (2.5, 5.0), (5.0, 8.0))
+    }
+    assert abs(gain[(2.5, 5.0)] - 3.4) < 0.05 and abs(gain[(5.0, 8.0)] - 0.09) < 0.005
+    assert gain[(2.5, 5.0)] > gain[(0.0, 2.5)]  # "gains most"
+
+
 # --- notebook 07 ---
 
 
