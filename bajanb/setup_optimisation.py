@@ -162,17 +162,16 @@ def _trapezoid_weights(f):
     return weights
 
 
-ROWS_PER_PRODUCT = 64
-"""Rows of each complex matrix product in :func:`_rows_times` (OpenBLAS threads a complex
-product of more rows, which is many times slower on a busy machine)."""
+_ROWS_PER_PRODUCT = 64  # rows of each complex product in _rows_times: OpenBLAS threads
+# a complex product of more rows, which is many times slower on a busy machine
 
 
 def _rows_times(a, b):
     """a @ b for complex a (F, k) and b (k, m), as a stack of small products, shape (F, m)."""
-    blocks = -(-a.shape[0] // ROWS_PER_PRODUCT)
-    padded = np.zeros((blocks * ROWS_PER_PRODUCT, a.shape[1]), dtype=complex)
+    blocks = -(-a.shape[0] // _ROWS_PER_PRODUCT)
+    padded = np.zeros((blocks * _ROWS_PER_PRODUCT, a.shape[1]), dtype=complex)
     padded[: a.shape[0]] = a
-    product = padded.reshape(blocks, ROWS_PER_PRODUCT, -1) @ b
+    product = padded.reshape(blocks, _ROWS_PER_PRODUCT, -1) @ b
     return product.reshape(-1, b.shape[1])[: a.shape[0]]
 
 

@@ -199,13 +199,17 @@ def write_if_changed(path: Path, text: str) -> None:
 
 
 def write_api_pages(api: Path) -> list[str]:
-    """One page per module into `api` (stale pages removed); returns the module names."""
+    """One page per module into `api` (stale pages and name pages removed); returns the modules."""
     api.mkdir(exist_ok=True)
     names = module_names()
     modules = {name: defined_names(importlib.import_module(name)) for name in names}
     modules[PACKAGE] = []  # the package defines nothing of its own: it re-exports
     for stale in api.glob("*.rst"):
         if stale.stem not in names:
+            stale.unlink()
+    documented = {f"{module}.{name}" for module, defined in modules.items() for name in defined}
+    for stale in (api / "generated").glob("*.rst"):  # a name renamed or made private
+        if stale.stem not in documented:
             stale.unlink()
     for name in names:
         write_if_changed(api / f"{name}.rst", module_page(name, modules) + "\n")
