@@ -1923,16 +1923,22 @@ def test_07_one_wheel_zeta_and_the_overdamped_wheel_modes():
 def test_07_psd_dips_are_the_wheelbase_zeros():
     tau = bb.BAJA.wheelbase / 7.5
     assert abs(tau - 0.187) < 0.0005  # "tau = l/v = 0.187 s"
-    zeros = [(2 * k + 1) / (2 * tau) for k in range(3)]
-    assert np.allclose(zeros, [2.7, 8.0, 13.4], atol=0.05)
+    zeros = [(2 * k + 1) / (2 * tau) for k in range(4)]
+    assert np.allclose(zeros, [2.7, 8.0, 13.4, 18.7], atol=0.05)
     # the identity: |1 + exp(-i w tau)|^2 / 4 = cos^2(pi f tau)
     f = np.linspace(0.0, 20.0, 201)
     lhs = np.abs(1 + np.exp(-2j * np.pi * f * tau)) ** 2 / 4
     assert np.allclose(lhs, np.cos(np.pi * f * tau) ** 2, atol=1e-12)
-    for scale in (1.0, 0.5):  # "dips near 8 and 13.4 Hz", both curves of the figure
+    # "dips near 2.7, 8, 13.4 and 18.7 Hz ... at the same frequencies in both curves"
+    for scale in (1.0, 0.5):
         r = bb.spectral_response("D", 7.5, params=bb.explorer.car(damping_scale=scale))
         psd = r.acceleration_psd[:, 0]
-        for lo, hi, near in ((7.0, 9.5, 8.0), (12.5, 14.5, 13.4)):
+        for lo, hi, near in (
+            (2.2, 3.2, 2.7),
+            (7.0, 9.5, 8.0),
+            (12.5, 14.5, 13.4),
+            (17.5, 19.5, 18.7),
+        ):
             band = (r.f > lo) & (r.f < hi)
             assert abs(r.f[band][np.argmin(psd[band])] - near) < 0.3
 
