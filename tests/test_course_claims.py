@@ -1414,18 +1414,19 @@ def test_06_at_20_m_s_the_first_heave_notch_empties_5_to_9_hz_below_the_10_m_s_c
 def test_06_exercise_4_wk_band_2_5_to_5_hz_gains_most_and_5_to_8_hz_collapses():
     from bajanb.comfort import weighting_response
 
-    def weighted(result, low, high):
+    def variance(result, low, high, weighted=True):
         inside = (result.f >= low) & (result.f <= high)
-        wk = np.abs(weighting_response(result.f[inside], "Wk")) ** 2
+        wk = np.abs(weighting_response(result.f[inside], "Wk")) ** 2 if weighted else 1.0
         return np.trapezoid(wk * result.acceleration_psd[inside, 0], result.f[inside])
 
     r10, r20 = spectral_response("C", 10.0), spectral_response("C", 20.0)
-    gain = {
-        b: (weighted(r20, *b) / 20.0) / (weighted(r10, *b) / 10.0)
-        for b in ((0.0, 2.5), (2.5, 5.0), (5.0, 8.0))
-    }
-    assert abs(gain[(2.5, 5.0)] - 3.4) < 0.05 and abs(gain[(5.0, 8.0)] - 0.09) < 0.005
-    assert gain[(2.5, 5.0)] > gain[(0.0, 2.5)]  # "gains most"
+
+    def gain(band, weighted=True):  # per unit speed, 10 to 20 m/s
+        return (variance(r20, *band, weighted) / 20.0) / (variance(r10, *band, weighted) / 10.0)
+
+    assert abs(gain((2.5, 5.0)) - 3.4) < 0.05 and abs(gain((5.0, 8.0)) - 0.09) < 0.005
+    assert gain((2.5, 5.0)) > gain((0.0, 2.5))  # "gains most"
+    assert abs(gain((2.5, 5.0), weighted=False) - 3.8) < 0.05  # "x3.8 on the unweighted curves"
 
 
 # --- notebook 07 ---
