@@ -175,6 +175,20 @@ def _rows_times(a, b):
     return product.reshape(-1, b.shape[1])[: a.shape[0]]
 
 
+def _state_modes(M, C, K):
+    """Eigenvalues (16,) and right eigenvectors (16, 16) of x' = A x, x = (z, z').
+
+    A = [[0, I], [-M^-1 K, -M^-1 C]] for the diagonal mass matrix M of
+    :func:`bajanb.fullcar.matrices`, in 1/s.
+    """
+    mass = np.diag(M)
+    state = np.zeros((16, 16))
+    state[:8, 8:] = np.eye(8)
+    state[8:, :8] = -K / mass[:, None]
+    state[8:, 8:] = -C / mass[:, None]
+    return np.linalg.eig(state)
+
+
 def _modal_outputs(car):
     """Poles and modal residues of the seat, the suspensions and the wheels per road input.
 
@@ -203,11 +217,7 @@ def _modal_outputs(car):
     """
     M, C, K = matrices(car)
     mass = np.diag(M)
-    state = np.zeros((16, 16))
-    state[:8, 8:] = np.eye(8)
-    state[8:, :8] = -K / mass[:, None]
-    state[8:, 8:] = -C / mass[:, None]
-    poles, V = np.linalg.eig(state)
+    poles, V = _state_modes(M, C, K)
     to_wheels = np.linalg.inv(V)[:, 12:16] / mass[4:8]  # (V^-1)_k,z' M^-1 E, (16, 4)
     inputs = to_wheels * (tire_stiffness(car) + poles[:, None] * tire_damping(car))
     outputs = np.vstack([np.eye(8)[:1], suspension_rows(car), np.eye(8)[4:8]]) @ V[:8]
@@ -258,11 +268,7 @@ def _landing_on_four_tires(car, height, duration, dt):
     load[translations] = -np.diag(M)[translations] * GRAVITY
     u[translations], v[translations], a[translations] = fall[j], -GRAVITY * j * dt, -GRAVITY
     u, v = _contact_step(M, C, K, load, dt, u, v, a)
-    state = np.zeros((16, 16))
-    state[:8, 8:] = np.eye(8)
-    state[8:, :8] = -np.linalg.solve(M, K)
-    state[8:, 8:] = -np.linalg.solve(M, C)
-    poles, V = np.linalg.eig(state)
+    poles, V = _state_modes(M, C, K)
     rest = np.linalg.solve(K, load)
     amplitudes = np.linalg.solve(V, np.concatenate([u - rest, v]))
     mu = (1 + dt * poles / 2) / (1 - dt * poles / 2)

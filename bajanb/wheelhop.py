@@ -785,11 +785,11 @@ def _first(flags, size):
     return first // flags.shape[1] if flags.flat[first] else size
 
 
-def _contradiction(p, view, step_map, out, x, j, stop_state, regime):
+def _contradiction(p, view, step_map, out, x, j, stop_state):
     """Raw tire forces of a block, and its first step whose forces contradict the set.
 
     Returns raw (size, w) in N, that step's index in the block (size if none), the stop
-    states and link values of the block, and the links' table segments at that step
+    states of the block, and the links' table segments at that step
     (None where not modelled, or where no step contradicts the set).
     """
     w, s, links = p.tire_dof.size, p.rows.shape[0], view.links
@@ -799,7 +799,7 @@ def _contradiction(p, view, step_map, out, x, j, stop_state, regime):
         spring = p.preload + p.kt * (p.z[j + 1 : j + 1 + size] - x[:, p.tire_dof])
         raw = _gate(raw, spring)
     kept = _first((raw > 0) != step_map.contact, size)
-    stops_now = values = segments = None
+    stops_now = segments = None
     if s:
         stops_now = _stop_state(p, out[1:, w : w + s])
         kept = min(kept, _first(stops_now != stop_state, size))
@@ -811,7 +811,7 @@ def _contradiction(p, view, step_map, out, x, j, stop_state, regime):
         if kept < size:  # the segments of the step that contradicts the set, that row only
             segments = (values[kept][:, None] >= p.tables.breaks).sum(axis=1) - 1
             segments = np.minimum(np.maximum(segments, 0), p.tables.last)
-    return raw, kept, stops_now, values, segments
+    return raw, kept, stops_now, segments
 
 
 def _residual(p, view, step_map, out, j, kept, stop_state):
@@ -883,9 +883,7 @@ def _event_driven(p, state, force, contact, stop_state, regime=None):
         size = min(length, steps - 1 - j)
         out = _block(p, view, step_map, state, j, size)
         x = state[j + 1 : j + 1 + size]
-        raw, kept, stops_now, values, segments = _contradiction(
-            p, view, step_map, out, x, j, stop_state, regime
-        )
+        raw, kept, stops_now, segments = _contradiction(p, view, step_map, out, x, j, stop_state)
         if kept:
             tries = 0
             residual = _residual(p, view, step_map, out, j, kept, stop_state)
